@@ -37,6 +37,20 @@ if(TARGET htamp-plan)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_scenarios.cmake)
 endif()
 
+# The command line on bad robot models (a scenario's robot.model naming a URDF) and bad seed files
+# (--seeds): exit 2, the file and what in it is wrong named, no output left behind. Under the
+# sanitizers urdfdom's own leak on one rejected file is suppressed (tests/support/lsan.supp).
+if(TARGET htamp-plan)
+  add_test(NAME cli/bad_models_and_seeds
+           COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan>
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json
+                   -DURDFS=${CMAKE_CURRENT_SOURCE_DIR}/data/bad/urdf -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/data/bad/seeds
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_models_and_seeds
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_models_and_seeds.cmake)
+  set_tests_properties(cli/bad_models_and_seeds PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan.supp")
+endif()
+
 # The scenarios end to end with a fixed seed, each plan re-checked by the independent validator:
 # a small sweep of scenarios and route strategies (benchmarks/run scenarios runs 20 seeds of each).
 # Deferred routes fail on swap and puzzle by design (as in the paper): checked on blocks only.
@@ -52,6 +66,13 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_and_validate.cmake)
     set_tests_properties(cli/plan_and_validate_${scenario}_${strategy} PROPERTIES TIMEOUT 300)
   endforeach()
+  # A URDF variant of the DRC-HUBO planned and validated; its grasp seeds saved and read back.
+  add_test(NAME cli/urdf_variant_and_seed_file
+           COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan> -DVALIDATE=$<TARGET_FILE:htamp-validate>
+                   -DURDF=${PROJECT_SOURCE_DIR}/data/robots/drchubo/drchubo.urdf
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/urdf_variant -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/urdf_variant_and_seed_file.cmake)
+  set_tests_properties(cli/urdf_variant_and_seed_file PROPERTIES TIMEOUT 500)
   # Same seed, same plan file, across processes (the two wall-clock figures aside).
   add_test(NAME cli/same_seed_same_plan
            COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan>

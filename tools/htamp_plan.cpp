@@ -1,7 +1,10 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--seed N]
-//                          [--time-limit S] [--out PLAN.json] [--svg PLAN.svg] [--quiet]
-// Plans a scenario of the htamp-scenario/1 format with the bundled DRC-HUBO, shows progress,
-// prints a summary, writes the plan (htamp-plan/1) and its storyboard.
+//                          [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]
+//                          [--out PLAN.json] [--svg PLAN.svg] [--quiet]
+// Plans a scenario of the htamp-scenario/1 format with the DRC-HUBO (the bundled one, or the
+// variant whose URDF the scenario's robot.model names), shows progress, prints a summary, writes
+// the plan (htamp-plan/1) and its storyboard. --seeds replaces the generated grasp seeds of
+// Algorithm 2 with a file of them (htamp-seeds/1); --save-seeds writes the seeds in use.
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
 
 #include <charconv>
@@ -24,7 +27,7 @@
 namespace {
 
 struct Args {
-  std::string scenario, out, svg;
+  std::string scenario, out, svg, seeds, save_seeds;
   htamp::humanoid::RouteStrategy strategy = htamp::humanoid::RouteStrategy::Star;
   htamp::task::SearchControl search = htamp::humanoid::PlannerOptions{}.hbf.search;
   std::uint64_t seed = 1;
@@ -35,7 +38,8 @@ struct Args {
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr,
                "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs]\n"
-               "                  [--seed N] [--time-limit S] [--out PLAN.json] [--svg PLAN.svg] [--quiet]\n",
+               "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
+               "                  [--out PLAN.json] [--svg PLAN.svg] [--quiet]\n",
                what.c_str());
   std::exit(2);
 }
@@ -71,13 +75,18 @@ Args parse(int argc, char** argv) {
         usage_error("--time-limit must be a number of seconds in (0, 1e6], not \"" + s + "\"");
     } else if (arg == "--out") {
       a.out = value();
+    } else if (arg == "--seeds") {
+      a.seeds = value();
+    } else if (arg == "--save-seeds") {
+      a.save_seeds = value();
     } else if (arg == "--svg") {
       a.svg = value();
     } else if (arg == "--quiet") {
       a.quiet = true;
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs]\n"
-                  "                  [--seed N] [--time-limit S] [--out PLAN.json] [--svg PLAN.svg] [--quiet]\n");
+                  "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
+                  "                  [--out PLAN.json] [--svg PLAN.svg] [--quiet]\n");
       std::exit(0);
     } else if (!arg.empty() && arg[0] == '-') {
       usage_error("unknown option " + arg);
@@ -115,15 +124,34 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (const auto& w : scenario.warnings) std::fprintf(stderr, "htamp-plan: warning: %s\n", w.c_str());
-  if (scenario.robot.model != "drchubo") {
-    std::fprintf(stderr,
-                 "htamp-plan: %s: robot.model: the command line plans for the bundled \"drchubo\" only; "
-                 "other robots (\"%s\") are used from C++, where the planner takes any model of the concepts\n",
-                 args.scenario.c_str(), scenario.robot.model.c_str());
+
+  // The robot (bundled, or the scenario's URDF variant) and its grasp seeds, each checked here so
+  // that a bad file is bad input, named with its field, before any planning.
+  htamp::humanoid::PlannerOptions options;
+  try {
+    options.geometry.robot = scenario.robot.model_path.empty()
+                                 ? std::make_shared<const htamp::drchubo::Robot>()
+                                 : std::make_shared<const htamp::drchubo::Robot>(scenario.robot.model_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "htamp-plan: %s: robot.model: %s\n", args.scenario.c_str(), e.what());
+    return 2;
+  }
+  const htamp::drchubo::Robot& robot = *options.geometry.robot;
+  const std::string_view hand = robot.palm_name(scenario.robot.hand == htamp::io::Side::Left ? htamp::drchubo::Side::left
+                                                                                          : htamp::drchubo::Side::right);
+  try {
+    if (!args.seeds.empty()) {
+      auto seeds = htamp::ik::SeedStore::load(args.seeds);
+      htamp::ik::check_seeds_against(seeds, robot.model, args.seeds, hand);
+      options.geometry.seeds = std::make_shared<const htamp::ik::SeedStore>(std::move(seeds));
+    }
+    if (!args.save_seeds.empty())
+      write_file(args.save_seeds, (options.geometry.seeds ? *options.geometry.seeds : robot.seeds).to_json() + "\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "htamp-plan: %s\n", e.what());
     return 2;
   }
 
-  htamp::humanoid::PlannerOptions options;
   options.strategy = args.strategy;
   options.seed = args.seed;
   options.time_limit = args.time_limit;

@@ -15,7 +15,8 @@ namespace {
 
 constexpr const char* usage =
     "usage: htamp-validate SCENARIO.json PLAN.json\n"
-    "Re-checks a htamp-plan/1 plan against its scenario with the full DRC-HUBO model.\n"
+    "Re-checks a htamp-plan/1 plan against its scenario with the full DRC-HUBO model (the bundled one,\n"
+    "or the variant whose URDF the scenario's robot.model names).\n"
     "Exit status: 0 valid, 1 invalid or not solved, 2 bad input.\n";
 
 int run(int argc, char** argv) {
@@ -39,11 +40,14 @@ int run(int argc, char** argv) {
   }
   for (const std::string& w : scenario.warnings) std::cerr << "warning: " << w << "\n";
   for (const std::string& w : plan.warnings) std::cerr << "warning: " << w << "\n";
-  if (scenario.robot.model != "drchubo") {
-    std::cerr << "htamp-validate: " << scenario_path
-              << ": robot.model: only \"drchubo\" is checked from the command line; other robots are "
-                 "validated from C++ (htamp::humanoid::validate_plan)\n";
-    return 2;
+  if (!scenario.robot.model_path.empty()) {
+    // A URDF that does not load as a DRC-HUBO is bad input, not an invalid plan.
+    try {
+      (void)htamp::drchubo::load_model_from(scenario.robot.model_path);
+    } catch (const std::exception& e) {
+      std::cerr << "htamp-validate: " << scenario_path << ": robot.model: " << e.what() << "\n";
+      return 2;
+    }
   }
 
   const htamp::humanoid::ValidationReport report = htamp::humanoid::validate_plan(scenario, plan);

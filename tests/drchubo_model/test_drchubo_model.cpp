@@ -220,3 +220,22 @@ TEST_CASE("HTAMP_DATA_DIR overrides the data directory", "[drchubo][data]") {
   ::unsetenv("HTAMP_DATA_DIR");
   CHECK(drchubo::data_dir() == compiled);
 }
+
+TEST_CASE("a URDF variant loads when it has the DRC-HUBO's joints and links, else names what is missing",
+          "[drchubo][data]") {
+  const std::string bad = std::string(HTAMP_TEST_DATA_DIR) + "/bad/urdf/";
+  const kin::Model bundled = drchubo::load_model_from(drchubo::urdf_path());
+  CHECK(bundled.nq() == drchubo::load_model().nq());
+  try {
+    (void)drchubo::load_model_from(bad + "drchubo_missing_joint.urdf");
+    FAIL("a DRC-HUBO without its joint LSP loaded");
+  } catch (const kin::UrdfError& e) {
+    const std::string msg = e.what();
+    CHECK(msg.find("drchubo_missing_joint.urdf") != std::string::npos);
+    CHECK(msg.find("joint 'LSP': missing") != std::string::npos);
+  }
+  // A valid URDF of another robot is not a DRC-HUBO: the first missing joint is named.
+  const std::string other = std::string(HTAMP_TEST_DATA_DIR) + "/../kinematics/data/moving_link_without_inertial.urdf";
+  CHECK_NOTHROW(kin::load_urdf(other));
+  CHECK_THROWS_WITH(drchubo::load_model_from(other), Catch::Contains("moving_link_without_inertial.urdf: joint 'LHY'"));
+}

@@ -124,3 +124,32 @@ TEST_CASE("Seed store: corrupt files raise SeedFileError naming the file", "[ik]
   // The right size for another model is an error too.
   CHECK_THROWS_AS(ik::SeedStore::load((dir / "ragged_q.json").string(), 3), ik::SeedFileError);
 }
+
+TEST_CASE("Seed store: a file that parses but does not fit the model is refused, seed and field named",
+          "[ik][seeds]") {
+  const std::filesystem::path dir = std::filesystem::path(HTAMP_TEST_DATA_DIR) / "bad" / "seeds";
+  const kin::Model& m = robot().model;
+  // The generated seeds fit, for either hand.
+  CHECK_NOTHROW(ik::check_seeds_against(seeds(), m, "generated", drchubo::left_palm_frame));
+  CHECK_NOTHROW(ik::check_seeds_against(seeds(), m, "generated", drchubo::right_palm_frame));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"wrong_size_for_model.json", "seed 0 ('short'): q has 3 entries, the model has nq = 37"},
+      {"unknown_hand_frame.json", "hand_frame 'l_hand' is not a frame"},
+      {"no_seed_for_hand.json", "no seed has hand_frame 'l_palm'"},
+      {"zero_quaternion.json", "is not a configuration of the model"},
+      {"beyond_joint_limit.json", "q[10] = 7.5 is outside the joint limits"},
+      {"huge_number.json", "q[8] = 1e+308 is outside"}};
+  for (const auto& [file, what] : cases) {
+    INFO(file);
+    const std::string path = (dir / file).string();
+    const ik::SeedStore store = ik::SeedStore::load(path);  // each parses: the model refuses it
+    try {
+      ik::check_seeds_against(store, m, path, drchubo::left_palm_frame);
+      FAIL("no error for " << file);
+    } catch (const ik::SeedFileError& e) {
+      const std::string msg = e.what();
+      CHECK(msg.find(path) != std::string::npos);
+      CHECK(msg.find(what) != std::string::npos);
+    }
+  }
+}

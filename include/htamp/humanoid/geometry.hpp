@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -48,6 +49,12 @@ struct GeometryParams {
   double placement_margin = 0.01;          ///< placed footprints keep this inside the table top
   double table_reach = 0.15;               ///< placements within this of a table edge (m)
   bool trace = false;                      ///< print each seed's stance, IK, approach and standing outcome to stderr
+  /// The robot: the bundled DRC-HUBO or a variant read from a URDF (drchubo::Robot(path)). Null
+  /// takes the scenario's `robot.model`, loaded once per process per file.
+  std::shared_ptr<const drchubo::Robot> robot;
+  /// Grasp seeds for Algorithm 2 in place of the robot's generated ones (ik::SeedStore::load reads
+  /// a file of them, ik::check_seeds_against checks it fits the model). Null: the robot's.
+  std::shared_ptr<const ik::SeedStore> seeds;
 };
 
 /// What the samplers did, by kind (the plan file's `stats.samples`).
@@ -64,7 +71,12 @@ template <collision::collision_backend Backend = DefaultBackend>
 class HumanoidGeometry {
  public:
   HumanoidGeometry(const io::Scenario& scenario, const GeometryParams& params)
-      : sc_(scenario), params_(params), robot_(shared_robot()), kin_(robot_->model), ik_(robot_->model) {
+      : sc_(scenario),
+        params_(params),
+        robot_(params.robot ? params.robot : shared_robot(scenario.robot.model_path)),
+        seeds_(params_.seeds ? params_.seeds.get() : &robot_->seeds),
+        kin_(robot_->model),
+        ik_(robot_->model) {
     hand_side_ = sc_.robot.hand == io::Side::Left ? drchubo::Side::left : drchubo::Side::right;
     palm_ = robot_->palm(hand_side_);
     build_world();
@@ -287,7 +299,7 @@ class HumanoidGeometry {
     const auto self_collision = [this](const Eigen::Ref<const VectorX>& q) { return self_collides(q); };
     std::optional<VectorX> q;
     Pose2 base;
-    const auto ranked = robot_->seeds.ranked(robot_->model, kin_, robot_->palm_name(hand_side_), m.world_T_palm);
+    const auto ranked = seeds_->ranked(robot_->model, kin_, robot_->palm_name(hand_side_), m.world_T_palm);
     int tried = 0;
     for (const ik::Seed* seed : ranked) {
       if (tried++ >= params_.grasp_seeds || ctx.budget.should_stop()) break;
@@ -519,9 +531,16 @@ class HumanoidGeometry {
   }
 
  private:
-  static std::shared_ptr<const drchubo::Robot> shared_robot() {
-    // Loading the URDF and generating the seeds is done once per process.
-    static const std::shared_ptr<const drchubo::Robot> robot = std::make_shared<const drchubo::Robot>();
+  static std::shared_ptr<const drchubo::Robot> shared_robot(const std::string& urdf_path) {
+    // Loading a URDF and generating its seeds is done once per process per file ("" is the
+    // bundled one); planners in other threads share the immutable result.
+    static std::mutex mutex;
+    static std::map<std::string, std::shared_ptr<const drchubo::Robot>> loaded;
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto& robot = loaded[urdf_path];
+    if (!robot)
+      robot = urdf_path.empty() ? std::make_shared<const drchubo::Robot>()
+                                : std::make_shared<const drchubo::Robot>(urdf_path);
     return robot;
   }
 
@@ -801,6 +820,7 @@ class HumanoidGeometry {
   io::Scenario sc_;
   GeometryParams params_;
   std::shared_ptr<const drchubo::Robot> robot_;
+  const ik::SeedStore* seeds_;  ///< params_.seeds or the robot's
   kin::Data kin_;
   ik::WholeBodyIkData<kin::Model> ik_;
   drchubo::Side hand_side_ = drchubo::Side::left;

@@ -40,7 +40,7 @@ namespace htamp::humanoid {
 enum class Check : std::uint8_t {
   plan_format,        ///< format string, solved plan without walking geometry, ...
   scenario_name,      ///< the plan is for another scenario
-  robot_model,        ///< the scenario's robot is not the bundled DRC-HUBO
+  robot_model,        ///< the scenario's robot.model does not load as a DRC-HUBO
   joint_names,        ///< a joint_names entry the model does not have
   action_sequence,    ///< an action the state does not allow (pick while holding, unknown name, ...)
   stance,             ///< a standing action's stance is not where the robot stands
@@ -286,16 +286,18 @@ class PlanChecker {
       add(Check::scenario_name, "scenario", "plan is for scenario \"" + p_.scenario + "\", not \"" + s_.name + "\"");
     if (p_.solved && !p_.walking_geometry.radius && !p_.walking_geometry.box)
       add(Check::plan_format, "walking_geometry", "a solved plan needs a walking geometry (radius or box)");
-    if (s_.robot.model != "drchubo") {
-      add(Check::robot_model, "robot.model",
-          "only the bundled \"drchubo\" is checked by htamp-validate; other robots are validated from C++");
-      return false;
-    }
     return true;
   }
 
   bool load_robot() {
-    model_ = drchubo::load_model();
+    // The bundled DRC-HUBO, or the scenario's variant of it (robot.model names a URDF file).
+    const std::string urdf = s_.robot.model_path.empty() ? drchubo::urdf_path() : s_.robot.model_path;
+    try {
+      model_ = drchubo::load_model_from(urdf);
+    } catch (const kin::UrdfError& e) {
+      add(Check::robot_model, "robot.model", e.what());
+      return false;
+    }
     data_ = kin::Data(model_);
     l_sole_ = model_.frame_id(drchubo::left_sole_frame);
     r_sole_ = model_.frame_id(drchubo::right_sole_frame);
@@ -306,7 +308,7 @@ class PlanChecker {
       const kin::JointId b = model_.frame(f).parent;
       if (b == hand_body || b == model_.joint(hand_body).parent) hand_frames_.push_back(f);
     }
-    geometry_ = collision::load_robot_geometry(drchubo::urdf_path(), model_);
+    geometry_ = collision::load_robot_geometry(urdf, model_);
     // The bundled boxes touch at some housings; the walk-ready pose is known free (docs/collision.md).
     kin::forward_kinematics(model_, data_, drchubo::walk_ready(model_));
     collision::allow_pairs_colliding_at(geometry_, data_.world_T_frame);

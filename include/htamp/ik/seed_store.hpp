@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -180,6 +181,45 @@ class SeedStore {
  private:
   std::vector<Seed> seeds_;
 };
+
+/// Checks a loaded store against the model it is for: every q has the model's size and every
+/// hand_frame is a frame of it; when `hand_frame` is given, at least one seed is for that hand.
+/// Throws SeedFileError naming `path`, the seed and the field.
+template <kin::kinematic_model M>
+void check_seeds_against(const SeedStore& store, const M& model, const std::string& path,
+                         std::string_view hand_frame = {}) {
+  bool for_hand = hand_frame.empty();
+  std::size_t k = 0;
+  for (const Seed& s : store.seeds()) {
+    const std::string w = "seed " + std::to_string(k++) + " ('" + s.name + "')";
+    if (s.q.size() != model.nq())
+      throw SeedFileError(path, w + ": q has " + std::to_string(s.q.size()) + " entries, the model has nq = " +
+                                    std::to_string(model.nq()));
+    for (Index i = 0; i < s.q.size(); ++i)
+      if (s.q[i] < model.lower_limits()[i] - 1e-6 || s.q[i] > model.upper_limits()[i] + 1e-6)
+      {
+        char text[96];
+        std::snprintf(text, sizeof text, "] = %.6g is outside the joint limits [%.6g, %.6g]", s.q[i],
+                      model.lower_limits()[i], model.upper_limits()[i]);
+        throw SeedFileError(path, w + ": q[" + std::to_string(i) + text);
+      }
+    bool is_frame = true;
+    try {
+      (void)model.frame_id(s.hand_frame);  // the concept's lookup throws for an unknown name
+    } catch (const std::exception&) {
+      is_frame = false;
+    }
+    if (!is_frame) throw SeedFileError(path, w + ": hand_frame '" + s.hand_frame + "' is not a frame of the model");
+    // A model that can tell a configuration from a vector of numbers (kin::is_configuration: a base
+    // quaternion of unit length) checks each seed with it.
+    if constexpr (requires { { is_configuration(model, s.q) } -> std::convertible_to<bool>; }) {
+      if (!is_configuration(model, s.q))
+        throw SeedFileError(path, w + ": q is not a configuration of the model (is its base quaternion of unit length?)");
+    }
+    if (s.hand_frame == hand_frame) for_hand = true;
+  }
+  if (!for_hand) throw SeedFileError(path, "no seed has hand_frame '" + std::string(hand_frame) + "' (the hand that manipulates)");
+}
 
 /// One seed to generate: a hand pose in the robot's planar frame (x forward, y left, z up from the
 /// ground, at the root's planar pose).

@@ -270,6 +270,13 @@ inline VectorX difference(const Model& model, const Eigen::Ref<const VectorX>& q
   return out;
 }
 
+/// Whether q is a configuration of the model as given (pinocchio::isNormalized's role): the right
+/// size, finite, and a floating base's quaternion of unit length within `tolerance`.
+inline bool is_configuration(const Model& model, const Eigen::Ref<const VectorX>& q, double tolerance = 1e-6) {
+  if (q.size() != model.nq() || !q.allFinite()) return false;
+  return !model.has_floating_base() || std::abs(q.segment<4>(3).norm() - 1.0) <= tolerance;
+}
+
 /// Clamps every joint coordinate into [lower, upper] and normalises the base quaternion (a zero
 /// quaternion becomes the identity).
 inline void clamp_to_limits(const Model& model, Eigen::Ref<VectorX> q) {

@@ -75,10 +75,40 @@ inline kin::Model add_named_frames(kin::Model model) {
   return b.build();
 }
 
+/// Checks that a model loaded from `path` has what the DRC-HUBO planners name: the limb, torso and
+/// neck joints, the pelvis, torso, ankle and wrist links. Throws kin::UrdfError naming the file and
+/// the first joint or link that is missing.
+inline void require_drchubo_structure(const kin::Model& model, const std::string& path) {
+  const auto joints = [&](const auto& names) {
+    for (const std::string_view n : names)
+      if (!model.has_joint(n))
+        throw kin::UrdfError(path + ": joint '" + std::string(n) + "': missing (a DRC-HUBO model needs it)");
+  };
+  joints(left_leg_joints);
+  joints(right_leg_joints);
+  joints(left_arm_joints);
+  joints(right_arm_joints);
+  joints(torso_joints);
+  joints(neck_joints);
+  for (const std::string_view link : {pelvis_frame, torso_frame, std::string_view("Body_LAR"), std::string_view("Body_RAR"),
+                                      std::string_view("Body_LWR"), std::string_view("Body_RWR")})
+    if (!model.has_frame(link))
+      throw kin::UrdfError(path + ": link '" + std::string(link) + "': missing (a DRC-HUBO model needs it)");
+}
+
+/// A DRC-HUBO description read from `path` (a variant of the bundled URDF: other limits, masses,
+/// link boxes), with a floating base and the named frames above. Throws kin::UrdfError naming the
+/// file and what is wrong with it.
+inline kin::Model load_model_from(const std::string& path, kin::RootJoint root = kin::RootJoint::Floating) {
+  kin::Model m = kin::load_urdf(path, root);
+  require_drchubo_structure(m, path);
+  return add_named_frames(std::move(m));
+}
+
 /// The bundled DRC-HUBO with a floating base (root link Body_TSY, the pelvis) and the named frames
 /// above. Throws kin::UrdfError when the data file is missing or broken.
 inline kin::Model load_model(kin::RootJoint root = kin::RootJoint::Floating) {
-  return add_named_frames(kin::load_urdf(urdf_path(), root));
+  return load_model_from(urdf_path(), root);
 }
 
 /// Sets the named joints of q (by joint name) to the given values.

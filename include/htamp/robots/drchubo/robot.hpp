@@ -91,6 +91,9 @@ inline VectorX walking_posture(const kin::Model& model) {
 
 /// Everything the planners need of the DRC-HUBO. Build once (loads the URDF, generates seeds);
 /// the members are immutable afterwards, so one Robot serves any number of planners.
+/// `Robot()` is the bundled model; `Robot(path)` reads a variant of it (its own limits, inertias,
+/// link boxes, limb lengths) and throws kin::UrdfError naming the file and what does not fit: a
+/// broken URDF, a missing DRC-HUBO joint or link, limbs whose axes the closed-form IK cannot solve.
 struct Robot {
   kin::Model model;
   std::unique_ptr<LegIk> left_leg, right_leg;
@@ -103,7 +106,19 @@ struct Robot {
   Index l_sole = 0, r_sole = 0, l_palm = 0, r_palm = 0, pelvis = 0, torso = 0;
   ik::SeedStore seeds;
 
-  Robot() : model(load_model()) {
+  Robot() : Robot(urdf_path()) {}
+  explicit Robot(const std::string& urdf) : model(load_model_from(urdf)) {
+    try {
+      build(urdf);
+    } catch (const kin::UrdfError&) {
+      throw;
+    } catch (const Error& e) {
+      throw kin::UrdfError(urdf + ": not usable as a DRC-HUBO: " + e.what());
+    }
+  }
+
+ private:
+  void build(const std::string& urdf) {
     const auto& m = model;
     l_sole = m.frame_id(left_sole_frame);
     r_sole = m.frame_id(right_sole_frame);
@@ -132,11 +147,13 @@ struct Robot {
     // Link geometry: the URDF boxes, adjacent bodies allowed to touch, and the pairs that touch at
     // drchubo::walk_ready (the bundled housings; docs/collision.md). The same allowed set as
     // htamp-validate's, so that what the planner accepts the validator accepts.
-    geometry = collision::load_robot_geometry(urdf_path(), m);
+    geometry = collision::load_robot_geometry(urdf, m);
     kin::forward_kinematics(m, d, walk_ready(m));
     collision::allow_pairs_colliding_at(geometry, d.world_T_frame);
     make_seeds();
   }
+
+ public:
 
   Index palm(Side s) const { return s == Side::left ? l_palm : r_palm; }
   std::string_view palm_name(Side s) const { return palm_frame(s); }
