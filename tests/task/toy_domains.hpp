@@ -211,7 +211,9 @@ struct LineWorld {
   std::vector<std::string> variables() const {
     std::vector<std::string> v{"r", "h"};
     if (gate) v.insert(v.end(), {"b", "f"});
-    for (int i = 0; i < n(); ++i) v.push_back("o" + std::to_string(i));
+    // Appended rather than "o" + to_string(i): g++ 12 warns (-Warray-bounds, a known false
+    // positive) on operator+(const char*, string&&) once inlined at -O3.
+    for (int i = 0; i < n(); ++i) v.push_back(std::string("o").append(std::to_string(i)));
     return v;
   }
 

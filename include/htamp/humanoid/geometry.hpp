@@ -45,7 +45,20 @@ struct GeometryParams {
   /// route); a way around enabled fields gets a tenth, a deferred route of the final plan four
   /// times as many. Iterations, not seconds: the same seed gives the same plan on any machine.
   std::size_t route_iterations = 4000;
-  int grasp_seeds = 10;                    ///< seeds tried per grasp target (nearest first)
+  /// Seeds tried per grasp target (nearest first). 5, not 10: a target the five nearest seeds
+  /// miss is rarely reached by the next five, and a new target is cheaper (bench: blocks, swap
+  /// and puzzle at 10 seeds each, docs/humanoid.md).
+  int grasp_seeds = 5;
+  /// The standing trajectories (walk-ready to a grasp or press and back, feet fixed): output
+  /// resolution and the budget of the constrained RRT-connect behind a blocked straight path.
+  /// 0.09 rad and 18 mm between configurations, under the validator's 0.1 rad and 20 mm: the
+  /// standing planner is 3/4 of the planning time (perf), and its cost goes with the resolution.
+  walking::StandingParams standing = [] {
+    walking::StandingParams p;
+    p.max_joint_step = 0.09;
+    p.max_pelvis_step = 0.018;
+    return p;
+  }();
   double placement_margin = 0.01;          ///< placed footprints keep this inside the table top
   double table_reach = 0.15;               ///< placements within this of a table edge (m)
   bool trace = false;                      ///< print each seed's stance, IK, approach and standing outcome to stderr
@@ -104,7 +117,8 @@ class HumanoidGeometry {
     for (const auto& leg : robot_->limbs.legs)
       legs.push_back({leg.ik, leg.base_frame, leg.tip_frame,
                       robot_->fixed_feet(Pose2{}).feet[legs.size()].sole});
-    standing_ = std::make_unique<walking::StandingPlanner<drchubo::LegIk, Backend>>(robot_->model, std::move(legs), statics_);
+    standing_ = std::make_unique<walking::StandingPlanner<drchubo::LegIk, Backend>>(robot_->model, std::move(legs), statics_,
+                                                                                    params_.standing);
     build_records();
   }
 
@@ -338,9 +352,10 @@ class HumanoidGeometry {
     detach_held();
     if (params_.trace) std::fprintf(stderr, "  standing: %s\n", trajectory.ok() ? "ok" : trajectory.failure.c_str());
     if (!trajectory.ok()) return fail(counters_.standing_failures);
-    if ((pick || place) && !clears_manipulated_object(trajectory.path, m)) return fail(counters_.standing_failures);
+    std::vector<Waypoint> waypoints = with_frames(trajectory.path);  // one FK pass for both uses
+    if ((pick || place) && !clears_manipulated_object(waypoints, m)) return fail(counters_.standing_failures);
     m.stance = add_stance(base);
-    record_motion(m, trajectory.path, grasp, holding_any);
+    record_motion(m, std::move(waypoints), grasp, holding_any);
     rec_.manipulations.push_back(std::move(m));
     return rec_.manipulations.size() - 1;
   }
@@ -653,20 +668,8 @@ class HumanoidGeometry {
     h.shape = collision::Box{(sc_.objects[g.object].size - Vector3::Constant(2 * held_shrink)).eval()};
     h.frame = palm_;
     h.frame_T_object = g.palm_T_object;
-    h.allowed_frames = hand_frames();
+    h.allowed_frames = contact_frames_;  // the validator's set: the hand's body and the wrist body
     return h;
-  }
-  // The frames of the manipulating hand's links (wrist onward), which touch a held object.
-  std::vector<Index> hand_frames() const {
-    std::vector<Index> out;
-    const std::string prefix = hand_side_ == drchubo::Side::left ? "Body_L" : "Body_R";
-    for (Index f = 0; f < robot_->model.nframes(); ++f) {
-      const std::string& n = robot_->model.frame(f).name;
-      if (n.rfind(prefix + "F", 0) == 0 || n == prefix + "WR" || n == prefix + "WP" || n == prefix + "WY" ||
-          n == std::string(robot_->palm_name(hand_side_)))
-        out.push_back(f);
-    }
-    return out;
   }
   void attach_held(std::size_t grasp) { statics_.attach_object(held_object(grasp)); }
   void detach_held() { statics_.detach_object(); }
@@ -683,13 +686,22 @@ class HumanoidGeometry {
   }
   bool arm_in_world_collision(const VectorX& q, bool holding) { return config_collides(q, holding); }
 
-  void record_motion(Manipulation& m, const std::vector<VectorX>& trajectory, std::size_t grasp, bool holding) {
+  /// The configurations of a trajectory with their frames (forward kinematics once per waypoint).
+  std::vector<Waypoint> with_frames(const std::vector<VectorX>& trajectory) {
+    std::vector<Waypoint> out;
+    out.reserve(trajectory.size());
+    for (const VectorX& q : trajectory) {
+      kin::forward_kinematics(robot_->model, kin_, q);
+      out.push_back({q, kin_.world_T_frame});
+    }
+    return out;
+  }
+
+  void record_motion(Manipulation& m, std::vector<Waypoint> trajectory, std::size_t grasp, bool holding) {
     Vector3 lo = Vector3::Constant(1e9), hi = Vector3::Constant(-1e9);
     if (holding) probe_.attach_object(held_object(grasp));
     std::vector<bool> hit(field_count(), false);
-    for (const VectorX& q : trajectory) {
-      kin::forward_kinematics(robot_->model, kin_, q);
-      Waypoint w{q, kin_.world_T_frame};
+    for (Waypoint& w : trajectory) {
       for (const auto& T : w.world_T_frame) {
         lo = lo.cwiseMin(T.translation());
         hi = hi.cwiseMax(T.translation());
@@ -715,21 +727,20 @@ class HumanoidGeometry {
   /// pose: every link clears it, the hand excepted only while the palm is within
   /// `contact_reach` of the grasp (the validator's rule, with a 1 cm tighter reach and the
   /// object's full size where the validator shrinks it by 1 mm).
-  bool clears_manipulated_object(const std::vector<VectorX>& path, const Manipulation& m) {
+  bool clears_manipulated_object(const std::vector<Waypoint>& path, const Manipulation& m) {
     static constexpr double contact_reach = 0.09;
     const collision::ObjectId id = probe_objects_[m.subject];
     probe_.set_object_pose(id, rec_.poses[m.pose].world_T_object);
     probe_.set_object_enabled(id, true);
     bool clear = true;
-    for (const VectorX& q : path) {
-      kin::forward_kinematics(robot_->model, kin_, q);
+    for (const Waypoint& w : path) {
+      const std::vector<Isometry3>& frames = w.world_T_frame;
       const bool at_grasp =
-          (kin_.world_T_frame[static_cast<std::size_t>(palm_)].translation() - m.world_T_palm.translation()).norm() <=
-          contact_reach;
+          (frames[static_cast<std::size_t>(palm_)].translation() - m.world_T_palm.translation()).norm() <= contact_reach;
       for (const collision::LinkGeometry& l : robot_->geometry.links) {
         if (at_grasp && std::find(contact_frames_.begin(), contact_frames_.end(), l.frame) != contact_frames_.end())
           continue;
-        if (probe_.shape_hits_world(l.shape, kin_.world_T_frame[static_cast<std::size_t>(l.frame)] * l.frame_T_shape)) {
+        if (probe_.shape_hits_world(l.shape, frames[static_cast<std::size_t>(l.frame)] * l.frame_T_shape)) {
           clear = false;
           break;
         }
