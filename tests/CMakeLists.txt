@@ -12,10 +12,14 @@ if(HTAMP_SANITIZE)
   target_compile_definitions(htamp_catch_main PUBLIC HTAMP_TEST_SANITIZED=1)  # tests that only cost time skip
 endif()
 
+# Folders a build leaves out (scripts/test: the sanitizer build skips parallel/, which ThreadSanitizer
+# runs, and fuzz/, whose bodies the libFuzzer stage runs under the same sanitizers).
+set(HTAMP_TEST_SKIP_FOLDERS "" CACHE STRING "test folders not built (a ;-list, e.g. parallel;fuzz)")
 file(GLOB HTAMP_TEST_FOLDERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(folder IN LISTS HTAMP_TEST_FOLDERS)
-  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder} OR folder MATCHES "^(support|data|install|consumer)$")
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder} OR folder MATCHES "^(support|data|install|consumer)$"
+     OR folder IN_LIST HTAMP_TEST_SKIP_FOLDERS)
     continue()
   endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
