@@ -1,5 +1,6 @@
 // The action-template algebra and the relaxed-reachability heuristics, against hand-computed cases.
 #include <catch2/catch.hpp>
+#include <atomic>
 
 #include "htamp/task/task.hpp"
 #include "task/toy_domains.hpp"
@@ -156,4 +157,33 @@ TEST_CASE("h_add, h_max, h_FF and helpful actions on a 2-block world (hand-compu
   g2.add_action(p.instantiate({W::unstack, {0, 1}}));
   g2.add_action(p.instantiate({W::putdown, {0}}));
   CHECK_FALSE(relaxed_reachability(g2, p, s, HeuristicKind::FF).goal_reachable);
+}
+
+TEST_CASE("relaxed reachability polls the stop condition: a cancel ends a long pass", "[task][heuristic][stop]") {
+  using W = toy::BlocksWorld;
+  const W w = W::reverse_tower(12);
+  Problem<W> p(w);
+  ReachabilityGraph<W> g(p);
+  for (int i = 0; i < 12; ++i) {
+    g.add_action(p.instantiate({W::pickup, {i}}));
+    g.add_action(p.instantiate({W::putdown, {i}}));
+    for (int j = 0; j < 12; ++j)
+      if (i != j) {
+        g.add_action(p.instantiate({W::stack, {i, j}}));
+        g.add_action(p.instantiate({W::unstack, {i, j}}));
+      }
+  }
+  const State s = p.initial_state();
+  REQUIRE(g.conditions().size() >= 256);  // enough steps for the poll to come round
+  const RelaxedResult full = relaxed_reachability(g, p, s, HeuristicKind::FF);
+  CHECK(full.goal_reachable);
+  CHECK_FALSE(full.interrupted);
+  std::atomic<bool> cancel{false};
+  htamp::StopCondition stop;
+  stop.set_cancel_flag(&cancel);
+  CHECK_FALSE(relaxed_reachability(g, p, s, HeuristicKind::FF, &stop).interrupted);
+  cancel = true;
+  const RelaxedResult cut = relaxed_reachability(g, p, s, HeuristicKind::FF, &stop);
+  CHECK(cut.interrupted);
+  CHECK_FALSE(cut.goal_reachable);
 }

@@ -230,6 +230,7 @@ struct RelaxedResult {
   std::vector<char> cond_reached;      ///< per condition: reachable under the delete relaxation
   std::vector<char> cond_satisfied;    ///< per condition: true in the state itself
   std::vector<ActionId> applicable;    ///< graph actions applicable in the state, by id
+  bool interrupted = false;            ///< the stop condition ended the pass: nothing above is final
 
   double value(HeuristicKind k) const { return k == HeuristicKind::FF ? h_ff : goal_cost; }
 };
@@ -239,8 +240,11 @@ struct RelaxedResult {
 /// condition: any reached value of its variable that passes the test), an action when all its
 /// conditions are. Costs combine by sum (h_add; FF uses h_add best supporters) or max (h_max).
 /// The relaxed plan is extracted backward from the goal through best supporters.
+/// `stop` (optional) is polled every 256 steps: on a big graph one pass is long (seconds under the
+/// sanitizers), and a time limit or cancel must end it; the result is then `interrupted`.
 template <domain D>
-RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p, const State& s, HeuristicKind kind) {
+RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p, const State& s, HeuristicKind kind,
+                                   const StopCondition* stop = nullptr) {
   const auto& conds = g.conditions();
   const auto& actions = g.actions();
   const std::size_t nc = conds.size(), na = actions.size();
@@ -248,7 +252,15 @@ RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p,
   RelaxedResult r;
   r.cond_reached.assign(nc, 0);
   r.cond_satisfied.assign(nc, 0);
-  for (CondId c = 0; c < nc; ++c) r.cond_satisfied[c] = holds(conds[c], s, oracle);
+  const auto stopped = [&](std::size_t step) {
+    if ((step & 255u) != 255u || !stop || !stop->should_stop()) return false;
+    r.interrupted = true;
+    return true;
+  };
+  for (CondId c = 0; c < nc; ++c) {
+    r.cond_satisfied[c] = holds(conds[c], s, oracle);  // the lazy geometric tests run here
+    if (stopped(c)) return r;
+  }
   for (ActionId a = 0; a < na; ++a) {
     bool ok = true;
     for (CondId c : g.action_conditions(a)) ok = ok && r.cond_satisfied[c];
@@ -308,7 +320,8 @@ RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p,
   for (VarId x = 0; x < s.size(); ++x) push_fact(x, s[x], 0.0, no_id);
   for (ActionId a = 0; a < na; ++a)
     if (remaining[a] == 0) reach_action(a, 0.0);
-  while (!heap.empty() && goal_left > 0) {
+  for (std::size_t step = 0; !heap.empty() && goal_left > 0; ++step) {
+    if (stopped(step)) return r;
     const auto [cost, unused, fi] = heap.top();
     (void)unused;
     heap.pop();

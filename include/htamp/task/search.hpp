@@ -222,7 +222,7 @@ class HbfSearch {
   // --- HBF step 2: relaxed forward reachability and the heuristic --------------------------------
   RelaxedResult relax(const State& s) {
     const auto t0 = Clock::now();
-    RelaxedResult r = relaxed_reachability(graph_, problem_, s, params_.heuristic);
+    RelaxedResult r = relaxed_reachability(graph_, problem_, s, params_.heuristic, &stop_);
     stats_.heuristic_seconds += seconds_since(t0);
     return r;
   }
@@ -425,6 +425,9 @@ class HbfSearch {
 
   /// The result; for Solved, the plan from the root to `goal_node`, re-applied to record the states.
   HbfResult<Value> finish(HbfStatus status, std::uint32_t goal_node) {
+    // "No plan" is only a conclusion when nothing was cut short: a relaxation the stop condition
+    // interrupted (h = infinity) proves nothing.
+    if (status == HbfStatus::NoPlan && stop_.should_stop(stats_.expansions)) status = stopped_status();
     HbfResult<Value> res;
     res.status = status;
     if (status == HbfStatus::Solved) {
