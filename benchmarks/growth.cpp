@@ -136,22 +136,6 @@ io::Scenario gates_instance(int k) {
 // ---------------------------------------------------------------------------------------------
 // Statistics
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, ',');)
-    if (!part.empty()) out.push_back(part);
-  return out;
-}
-
-double mad(const std::vector<double>& v) {
-  if (v.empty()) return -1.0;
-  const double m = bench::median(v);
-  std::vector<double> dev;
-  for (const double x : v) dev.push_back(std::abs(x - m));
-  return bench::median(dev);
-}
-
 /// Least squares y = a x + b; false with fewer than two distinct x.
 bool fit_line(const std::vector<double>& x, const std::vector<double>& y, double& a, double& b) {
   const std::size_t n = x.size();
@@ -483,7 +467,7 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else if (a == "--families") {
-      families = split(v);
+      families = bench::split_list(v);
       for (const std::string& f : families)
         if (f != "blocks" && f != "gates") {
           std::fprintf(stderr, "bench_growth: unknown family \"%s\" (blocks, gates)\n", f.c_str());
@@ -492,7 +476,7 @@ int main(int argc, char** argv) {
       if (families.empty()) return usage();
     } else if (a == "--sizes") {
       sizes.clear();
-      for (const std::string& p : split(v)) {
+      for (const std::string& p : bench::split_list(v)) {
         int n = 0;
         if (!parse_int(p, n) || n < 1 || n > 12) {
           std::fprintf(stderr, "bench_growth: --sizes expects whole numbers 1..12, got \"%s\"\n", p.c_str());
@@ -624,7 +608,7 @@ int main(int argc, char** argv) {
   for (const Instance& in : instances) {
     char time[64] = "-", length[16] = "-", samples[16] = "-", routes[16] = "-", exps[16] = "-", per[16] = "-";
     if (in.solved > 0) {
-      std::snprintf(time, sizeof time, "%.2f (%.2f) s", in.median_s(), mad(in.seconds));
+      std::snprintf(time, sizeof time, "%.2f (%.2f) s", in.median_s(), bench::mad(in.seconds));
       std::snprintf(length, sizeof length, "%.0f", in.median_length());
       std::snprintf(samples, sizeof samples, "%.0f", bench::median(in.samples));
       std::snprintf(routes, sizeof routes, "%.0f", bench::median(in.route_calls));

@@ -22,22 +22,6 @@ namespace {
 
 using namespace htamp;
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, ',');)
-    if (!part.empty()) out.push_back(part);
-  return out;
-}
-
-double mad(const std::vector<double>& v) {
-  if (v.empty()) return -1.0;
-  const double m = bench::median(v);
-  std::vector<double> dev;
-  for (const double x : v) dev.push_back(std::abs(x - m));
-  return bench::median(dev);
-}
-
 humanoid::RouteStrategy strategy_of(const std::string& s) {
   if (s == "rrt") return humanoid::RouteStrategy::Rrt;
   if (s == "deferred") return humanoid::RouteStrategy::Deferred;
@@ -63,8 +47,8 @@ int main(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     if (a == "--trials" && has_value) trials = std::atoi(argv[++i]);
     else if (a == "--time-limit" && has_value) time_limit = std::atof(argv[++i]);
-    else if (a == "--scenarios" && has_value) scenarios = split(argv[++i]);
-    else if (a == "--strategies" && has_value) strategies = split(argv[++i]);
+    else if (a == "--scenarios" && has_value) scenarios = bench::split_list(argv[++i]);
+    else if (a == "--strategies" && has_value) strategies = bench::split_list(argv[++i]);
     else {
       std::fprintf(stderr, "usage: bench_scenarios [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b]\n");
       return 2;
@@ -105,7 +89,7 @@ int main(int argc, char** argv) {
       const std::string key = "scenario_" + name + "_" + strategy;
       bench::figure((key + "_success").c_str(), 100.0 * cell.solved / cell.trials);
       bench::figure((key + "_median_s").c_str(), bench::median(cell.seconds));
-      bench::figure((key + "_mad_s").c_str(), mad(cell.seconds));
+      bench::figure((key + "_mad_s").c_str(), bench::mad(cell.seconds));
       bench::figure((key + "_plan_length").c_str(), bench::median(cell.length));
       bench::figure((key + "_footsteps_ms").c_str(), bench::median(cell.footsteps_ms));
       std::fflush(stdout);
@@ -118,7 +102,7 @@ int main(int argc, char** argv) {
   for (const Cell& c : cells) {
     char time[64] = "-", length[32] = "-", steps[32] = "-";
     if (c.solved > 0) {
-      std::snprintf(time, sizeof time, "%.2f (%.2f) s", bench::median(c.seconds), mad(c.seconds));
+      std::snprintf(time, sizeof time, "%.2f (%.2f) s", bench::median(c.seconds), bench::mad(c.seconds));
       std::snprintf(length, sizeof length, "%.0f", bench::median(c.length));
       std::snprintf(steps, sizeof steps, "%.1f", bench::median(c.footsteps_ms));
     }

@@ -5,8 +5,10 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,25 @@ inline double quantile(std::vector<double> v, double p) {
   std::size_t k = static_cast<std::size_t>(p * static_cast<double>(v.size()));
   if (k >= v.size()) k = v.size() - 1;
   return v[k];
+}
+
+/// Median absolute deviation from the median; -1 for an empty sample.
+inline double mad(const std::vector<double>& v) {
+  if (v.empty()) return -1.0;
+  const double m = median(v);
+  std::vector<double> dev;
+  dev.reserve(v.size());
+  for (const double x : v) dev.push_back(std::abs(x - m));
+  return median(dev);
+}
+
+/// The non-empty parts of a comma-separated list ("a,b,,c" -> a, b, c): option values.
+inline std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string part; std::getline(in, part, ',');)
+    if (!part.empty()) out.push_back(part);
+  return out;
 }
 
 }  // namespace htamp::bench
