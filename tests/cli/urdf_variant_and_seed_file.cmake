@@ -3,6 +3,7 @@
 # against that same variant. The grasp seeds are written (--save-seeds) and read back (--seeds):
 # the same seeds and seed give the same plan file (the two wall-clock figures blanked).
 # Invoked by ctest with -DPLAN=... -DVALIDATE=... -DURDF=<bundled urdf> -DSCENARIO=... -DOUT=...
+include(${CMAKE_CURRENT_LIST_DIR}/plan_text.cmake)
 file(MAKE_DIRECTORY ${OUT})
 file(READ ${URDF} urdf)
 foreach(pair "<mass value=\"8.95351612283643\" />|<mass value=\"10.95351612283643\" />"
@@ -39,11 +40,8 @@ endfunction()
 
 plan_and_validate(generated_seeds --save-seeds ${OUT}/seeds.json)
 plan_and_validate(seed_file --seeds ${OUT}/seeds.json)
-foreach(run generated_seeds seed_file)
-  file(READ ${OUT}/${run}.json plan)
-  string(REGEX REPLACE "\"(planning|footstep)_time_s\": [-+0-9.eE]+" "\"\\1_time_s\": 0" plan "${plan}")
-  set(plan_${run} "${plan}")
-endforeach()
+read_plan_untimed(${OUT}/generated_seeds.json plan_generated_seeds)
+read_plan_untimed(${OUT}/seed_file.json plan_seed_file)
 if(NOT plan_generated_seeds STREQUAL plan_seed_file)
   message(FATAL_ERROR "the saved seeds gave another plan: ${OUT}/generated_seeds.json, ${OUT}/seed_file.json")
 endif()
