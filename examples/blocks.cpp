@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       "blue_1 stands in a cross of red blocks 8 cm apart (centre to centre), so no hand approach reaches it until "
       "a red block has been moved.";
   s.robot.hand = io::Side::Left;
+  s.robot.model = "drchubo";
   s.robot.start = Pose2{0.0, 0.0, 0.0};
   s.room = {Vector2(-3.0, -2.5), Vector2(3.0, 2.5)};
   s.tables = {box("A", Vector3(0.6, 1.2, 0.85), Pose2{1.6, 0.0, 0.0}),

@@ -13,11 +13,13 @@
 #include <fstream>
 #include <string>
 
+#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/io/svg.hpp"
+#include "htamp/robots/bundled.hpp"
 
 namespace example {
 
@@ -43,6 +45,9 @@ inline void write_file(const std::filesystem::path& path, const std::string& tex
 }
 
 int run_checked(io::Scenario scenario, int argc, char** argv);
+template <class Robot>
+int plan_and_check(const Robot& robot, const io::Scenario& scenario, const humanoid::PlannerOptions& options,
+                   const std::filesystem::path& out_dir);
 
 /// Plans and checks `scenario` (see the header comment for the arguments); bad input (a scenario
 /// that breaks a rule, an unreadable file) prints its message and returns 2.
@@ -90,14 +95,24 @@ inline int run_checked(io::Scenario scenario, int argc, char** argv) {
     }
   }
   io::validate_scenario(scenario);  // throws io::InputError naming the part that is wrong
+  // The robot the scenario names, as its own type: the planner and the validator are templates
+  // over the robot and the collision backend (here FCL; the validator sends every pair to FCL).
+  const auto robot = robots::load_robot(scenario.robot.model, scenario.robot.model_path);
+  return robots::visit(*robot, [&](const auto& r) { return plan_and_check(r, scenario, options, out_dir); });
+}
 
-  const humanoid::PlanOutcome out = humanoid::plan_scenario(scenario, options);
+template <class Robot>
+int plan_and_check(const Robot& robot, const io::Scenario& scenario, const humanoid::PlannerOptions& options,
+                   const std::filesystem::path& out_dir) {
+
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, scenario, options);
   std::printf("%s: %s in %.2f s, %zu actions, %zu footsteps (%.1f ms)\n", scenario.name.c_str(),
               out.solved() ? "solved" : ("not solved (" + out.plan.reason + ")").c_str(),
               out.plan.stats.planning_time_s, out.plan.actions.size(), out.plan.footsteps.size(),
               1000.0 * out.plan.stats.footstep_time_s);
   if (!out.solved()) return 1;
-  const humanoid::ValidationReport report = humanoid::validate_plan(scenario, out.plan);
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(
+      robot, scenario, out.plan, {}, backends::FclBackend({backends::FclPairPolicy::FclOnly}));
   std::printf("%s: the validator checked %zu configurations, %zu route poses, %zu footsteps: %s\n",
               scenario.name.c_str(), report.configurations, report.route_poses, report.footsteps,
               report.valid() ? "valid" : "INVALID");

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       "Paper Fig. 9: move both green blocks from the far table to the near table. Two walls split the room in three; "
       "the button in the middle moves the force field from one doorway to the other (exactly one field is on). The "
       "hand must be empty to press, so each block waits on the middle table while the field is switched.";
+  s.robot.model = "drchubo";
   s.robot.start = Pose2{0.0, 0.0, 0.0};
   s.room = {Vector2(-4.0, -2.5), Vector2(4.0, 2.5)};
   const Vector3 wall(0.1, 1.9, 2.0);

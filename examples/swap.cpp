@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       "buttons in their start states). A wall splits the room; its only opening is 0.8 m wide, narrower than the "
       "0.91 m wide walking volume (0.65 m deep), so the robot sidesteps through it. Field gate_b closes the only way "
       "to table B (switch_b opens it); field_niche closes an empty dead end (switch_niche).";
+  s.robot.model = "drchubo";
   s.robot.start = Pose2{-1.5, 0.0, 0.0};
   s.room = {Vector2(-3.0, -2.5), Vector2(3.0, 2.5)};
   s.obstacles = {box("wall_mid_south", Vector3(0.1, 2.1, 2.0), Pose2{0.0, -1.45, 0.0}),

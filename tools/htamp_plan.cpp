@@ -1,8 +1,8 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--seed N]
 //                          [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--quiet]
-// Plans a scenario of the htamp-scenario/1 format with the DRC-HUBO (the bundled one, or the
-// variant whose URDF the scenario's robot.model names), shows progress, prints a summary, writes
+// Plans a scenario of the htamp-scenario/1 format with the robot its robot.model names (a bundled
+// robot, or a variant of one read from a URDF), shows progress, prints a summary, writes
 // the plan (htamp-plan/1) and its storyboard. --seeds replaces the generated grasp seeds of
 // Algorithm 2 with a file of them (htamp-seeds/1); --save-seeds writes the seeds in use.
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
@@ -19,10 +19,12 @@
 
 #include <unistd.h>
 
+#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/io/svg.hpp"
+#include "htamp/robots/bundled.hpp"
 
 namespace {
 
@@ -112,6 +114,9 @@ void write_file(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
+template <class Robot>
+int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& scenario);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,20 +130,27 @@ int main(int argc, char** argv) {
   }
   for (const auto& w : scenario.warnings) std::fprintf(stderr, "htamp-plan: warning: %s\n", w.c_str());
 
-  // The robot (bundled, or the scenario's URDF variant) and its grasp seeds, each checked here so
-  // that a bad file is bad input, named with its field, before any planning.
-  htamp::humanoid::PlannerOptions options;
+  // The robot (bundled, or the scenario's URDF variant), checked here so that a bad file is bad
+  // input, named with its field, before any planning.
+  std::unique_ptr<const htamp::robots::AnyRobot> robot;
   try {
-    options.geometry.robot = scenario.robot.model_path.empty()
-                                 ? std::make_shared<const htamp::drchubo::Robot>()
-                                 : std::make_shared<const htamp::drchubo::Robot>(scenario.robot.model_path);
+    robot = htamp::robots::load_robot(scenario.robot.model, scenario.robot.model_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "htamp-plan: %s: robot.model: %s\n", args.scenario.c_str(), e.what());
     return 2;
   }
-  const htamp::drchubo::Robot& robot = *options.geometry.robot;
-  const std::string_view hand = robot.palm_name(scenario.robot.hand == htamp::io::Side::Left ? htamp::drchubo::Side::left
-                                                                                          : htamp::drchubo::Side::right);
+  return htamp::robots::visit(*robot, [&](const auto& r) { return plan_with(r, args, scenario); });
+}
+
+namespace {
+
+// Plans with `robot` as its own type (the planner is a template over the robot and the backend).
+template <class Robot>
+int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& scenario) {
+  // The grasp seeds, checked here against the robot so that a bad file is bad input.
+  htamp::humanoid::PlannerOptions options;
+  const std::string_view hand = robot.palm_name(scenario.robot.hand == htamp::io::Side::Left ? htamp::Side::left
+                                                                                          : htamp::Side::right);
   try {
     if (!args.seeds.empty()) {
       auto seeds = htamp::ik::SeedStore::load(args.seeds);
@@ -170,7 +182,7 @@ int main(int argc, char** argv) {
   }
   htamp::humanoid::PlanOutcome outcome;
   try {
-    outcome = htamp::humanoid::plan_scenario(scenario, options);
+    outcome = htamp::humanoid::plan_scenario<htamp::backends::FclBackend>(robot, scenario, options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nhtamp-plan: %s: %s\n", args.scenario.c_str(), e.what());
     return 2;
@@ -201,3 +213,5 @@ int main(int argc, char** argv) {
   }
   return plan.solved ? 0 : 1;
 }
+
+}  // namespace

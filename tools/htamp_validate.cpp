@@ -4,19 +4,23 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <string>
 
+#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/error.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
+#include "htamp/robots/bundled.hpp"
 
 namespace {
 
 constexpr const char* usage =
     "usage: htamp-validate SCENARIO.json PLAN.json\n"
-    "Re-checks a htamp-plan/1 plan against its scenario with the full DRC-HUBO model (the bundled one,\n"
-    "or the variant whose URDF the scenario's robot.model names).\n"
+    "Re-checks a htamp-plan/1 plan against its scenario with the full model of the robot the scenario's\n"
+    "robot.model names (a bundled robot, or a variant of one read from a URDF), every collision pair\n"
+    "through FCL's narrow phase.\n"
     "Exit status: 0 valid, 1 invalid or not solved, 2 bad input.\n";
 
 int run(int argc, char** argv) {
@@ -40,17 +44,21 @@ int run(int argc, char** argv) {
   }
   for (const std::string& w : scenario.warnings) std::cerr << "warning: " << w << "\n";
   for (const std::string& w : plan.warnings) std::cerr << "warning: " << w << "\n";
-  if (!scenario.robot.model_path.empty()) {
-    // A URDF that does not load as a DRC-HUBO is bad input, not an invalid plan.
-    try {
-      (void)htamp::drchubo::load_model_from(scenario.robot.model_path);
-    } catch (const std::exception& e) {
-      std::cerr << "htamp-validate: " << scenario_path << ": robot.model: " << e.what() << "\n";
-      return 2;
-    }
+  // A robot.model that does not load (an unknown name, a URDF that is not a variant of a bundled
+  // robot) is bad input, not an invalid plan.
+  std::unique_ptr<const htamp::robots::AnyRobot> robot;
+  try {
+    robot = htamp::robots::load_robot(scenario.robot.model, scenario.robot.model_path);
+  } catch (const std::exception& e) {
+    std::cerr << "htamp-validate: " << scenario_path << ": robot.model: " << e.what() << "\n";
+    return 2;
   }
-
-  const htamp::humanoid::ValidationReport report = htamp::humanoid::validate_plan(scenario, plan);
+  // The checker's own world, in FCL, with every pair through FCL's narrow phase (none through the
+  // closed-form tests the planner's default backend uses).
+  const htamp::backends::FclBackend fcl_only({htamp::backends::FclPairPolicy::FclOnly});
+  const htamp::humanoid::ValidationReport report = htamp::robots::visit(*robot, [&](const auto& r) {
+    return htamp::humanoid::validate_plan<htamp::backends::FclBackend>(r, scenario, plan, {}, fcl_only);
+  });
   if (!report.solved) {
     std::cout << "plan not solved: " << report.reason << "\n";
     return 1;

@@ -23,4 +23,7 @@ using Quaternion = Eigen::Quaterniond;
 /// A rigid transform a_T_b: maps b-coordinates to a-coordinates.
 using Isometry3 = Eigen::Isometry3d;
 
+/// A humanoid's left or right limb (leg, arm, hand, sole).
+enum class Side { left, right };
+
 }  // namespace htamp

@@ -1,9 +1,12 @@
 #pragma once
-// The geometry behind the humanoid domain: the world of a scenario in a collision backend, the
-// bundled DRC-HUBO, and the samplers of the paper's section IV: grasp and press configurations by
-// the localized whole-body IK (Algorithm 2) from seeds, standing trajectories with the feet fixed,
-// walking routes for the walking volume (RRT-connect or the star roadmap), and the lazy collision
-// tests "o_i in collision-free-poses(tau)". Everything a sampler returns was checked here.
+// The geometry behind the humanoid domain, generic over the robot (humanoid_robot) and the
+// collision backend: the samplers of the paper's section IV, one per kind of action value: object
+// placements and grasps (Pick, Place), grasp and press configurations by the localized whole-body
+// IK (Algorithm 2) from seeds with their standing trajectories (Pick, Place, PressDown,
+// PressRelease), walking routes for the walking volume by RRT-connect or the star roadmap (Move,
+// MoveHolding). The scenario's world is humanoid/world.hpp, the lazy collision tests
+// humanoid/lazy_tests.hpp, the conversion to plan-file values humanoid/plan_export.hpp.
+// Everything a sampler returns was checked here.
 
 #include <algorithm>
 #include <array>
@@ -17,12 +20,18 @@
 #include <string>
 #include <vector>
 
-#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/collision/concepts.hpp"
+#include "htamp/collision/placed_shape.hpp"
+#include "htamp/humanoid/concepts.hpp"
+#include "htamp/humanoid/lazy_tests.hpp"
+#include "htamp/humanoid/plan_export.hpp"
 #include "htamp/humanoid/records.hpp"
+#include "htamp/humanoid/world.hpp"
 #include "htamp/io/plan.hpp"
+#include "htamp/ik/localized_ik.hpp"
+#include "htamp/ik/stance_check.hpp"
+#include "htamp/ik/whole_body_ik.hpp"
 #include "htamp/io/scenario.hpp"
-#include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/task/domain.hpp"
 #include "htamp/walking/footsteps.hpp"
 #include "htamp/walking/route_planner.hpp"
@@ -35,8 +44,6 @@ namespace htamp::humanoid {
 /// during the search and plans them for the final plan only; `Rrt` calls a new RRT-connect per
 /// Move sample; `Star` answers through the multi-query star roadmap centred at the start.
 enum class RouteStrategy { Deferred, Rrt, Star };
-
-using DefaultBackend = backends::FclBackend;
 
 struct GeometryParams {
   RouteStrategy strategy = RouteStrategy::Star;
@@ -61,10 +68,16 @@ struct GeometryParams {
   }();
   double placement_margin = 0.01;          ///< placed footprints keep this inside the table top
   double table_reach = 0.15;               ///< placements within this of a table edge (m)
+  /// A grasp fits an object when the robot's heading points in across an edge that is within
+  /// table_reach + this of the object (m): the hand reaches a little past the placement band.
+  double grasp_edge_slack = 0.15;
+  /// Whether the robot can face a table edge is probed with the walking volume's front this far
+  /// out from the edge (m).
+  double edge_probe_clearance = 0.125;
+  /// A pick's approach and a place's depart may bring the hand links into contact with the object
+  /// only while the palm is within this of the grasp (m): the validator's contact reach less 1 cm.
+  double contact_reach = 0.09;
   bool trace = false;                      ///< print each seed's stance, IK, approach and standing outcome to stderr
-  /// The robot: the bundled DRC-HUBO or a variant read from a URDF (drchubo::Robot(path)). Null
-  /// takes the scenario's `robot.model`, loaded once per process per file.
-  std::shared_ptr<const drchubo::Robot> robot;
   /// Grasp seeds for Algorithm 2 in place of the robot's generated ones (ik::SeedStore::load reads
   /// a file of them, ik::check_seeds_against checks it fits the model). Null: the robot's.
   std::shared_ptr<const ik::SeedStore> seeds;
@@ -80,19 +93,40 @@ struct SamplerCounters {
   }
 };
 
-template <collision::collision_backend Backend = DefaultBackend>
+/// The largest distance from a link's frame origin to any point of its collision shapes (m): a
+/// sphere of this radius about every frame origin covers the robot.
+inline double link_reach(const collision::RobotGeometry& g) {
+  double r = 0;
+  for (const collision::LinkGeometry& l : g.links) {
+    const collision::PlacedShape s = collision::place(l.shape, l.frame_T_shape);
+    r = std::max({r, s.aabb.lo.norm(), s.aabb.hi.norm(), Vector3(s.aabb.lo.x(), s.aabb.hi.y(), s.aabb.hi.z()).norm(),
+                  Vector3(s.aabb.hi.x(), s.aabb.lo.y(), s.aabb.hi.z()).norm(),
+                  Vector3(s.aabb.hi.x(), s.aabb.hi.y(), s.aabb.lo.z()).norm(),
+                  Vector3(s.aabb.lo.x(), s.aabb.lo.y(), s.aabb.hi.z()).norm(),
+                  Vector3(s.aabb.lo.x(), s.aabb.hi.y(), s.aabb.lo.z()).norm(),
+                  Vector3(s.aabb.hi.x(), s.aabb.lo.y(), s.aabb.lo.z()).norm()});
+  }
+  return r;
+}
+
+/// The samplers of one scenario for robot `R` in backend `Backend`. Holds a reference to the
+/// robot (which must outlive it) and everything else it needs; one per planner, one per thread.
+template <humanoid_robot R, collision::collision_backend Backend>
 class HumanoidGeometry {
  public:
-  HumanoidGeometry(const io::Scenario& scenario, const GeometryParams& params)
+  HumanoidGeometry(const R& robot, const io::Scenario& scenario, const GeometryParams& params,
+                   const Backend& prototype = Backend{})
       : sc_(scenario),
         params_(params),
-        robot_(params.robot ? params.robot : shared_robot(scenario.robot.model_path)),
-        seeds_(params_.seeds ? params_.seeds.get() : &robot_->seeds),
-        kin_(robot_->model),
-        ik_(robot_->model) {
-    hand_side_ = sc_.robot.hand == io::Side::Left ? drchubo::Side::left : drchubo::Side::right;
+        robot_(&robot),
+        seeds_(params_.seeds ? params_.seeds.get() : &robot.seeds),
+        kin_(robot.model),
+        ik_(robot.model),
+        world_(sc_, robot.geometry, prototype),
+        footsteps_(robot.footstep_params()),
+        link_reach_(link_reach(robot.geometry)) {
+    hand_side_ = sc_.robot.hand == io::Side::Left ? Side::left : Side::right;
     palm_ = robot_->palm(hand_side_);
-    build_world();
     // The links of the hand body and of its parent (the wrist), which touch the object they
     // grasp or release (the validator's set).
     const kin::JointId hand_body = robot_->model.frame(palm_).parent;
@@ -100,7 +134,7 @@ class HumanoidGeometry {
       const kin::JointId b = robot_->model.frame(f).parent;
       if (b == hand_body || b == robot_->model.joint(hand_body).parent) contact_frames_.push_back(f);
     }
-    volume_ = walking::derive_walking_volume(robot_->model, robot_->walk_ready_q, robot_->geometry);
+    volume_ = walking::derive_walking_volume(robot);
     // The plan file's walking box is centred on the base frame (plan-format.md): plan routes with
     // that same box, grown to cover the derived one on both sides.
     for (int i = 0; i < 2; ++i) {
@@ -109,16 +143,12 @@ class HumanoidGeometry {
       volume_.body.base_T_shape.translation()[i] = 0;
     }
     const walking::RoomBounds room{sc_.room.min.x(), sc_.room.max.x(), sc_.room.min.y(), sc_.room.max.y()};
-    free_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(statics_, volume_, room);
-    field_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(with_fields_, volume_, room);
-    holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(statics_, volume_, room);
-    field_holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(with_fields_, volume_, room);
-    std::vector<walking::StandingLeg<drchubo::LegIk>> legs;
-    for (const auto& leg : robot_->limbs.legs)
-      legs.push_back({leg.ik, leg.base_frame, leg.tip_frame,
-                      robot_->fixed_feet(Pose2{}).feet[legs.size()].sole});
-    standing_ = std::make_unique<walking::StandingPlanner<drchubo::LegIk, Backend>>(robot_->model, std::move(legs), statics_,
-                                                                                    params_.standing);
+    free_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room);
+    field_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.with_fields, volume_, room);
+    holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room);
+    field_holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.with_fields, volume_, room);
+    standing_ = std::make_unique<walking::StandingPlanner<typename R::LegIk, Backend>>(
+        robot_->model, walking::standing_legs(robot), world_.statics, params_.standing);
     build_records();
   }
 
@@ -132,7 +162,7 @@ class HumanoidGeometry {
   const std::string& field_name(std::size_t m) const { return sc_.force_fields[m].name; }
   const std::string& table_name(std::size_t t) const { return sc_.tables[t].name; }
   io::Side hand() const { return sc_.robot.hand; }
-  const drchubo::Robot& robot() const { return *robot_; }
+  const R& robot() const { return *robot_; }
 
   // --- what the domain reads --------------------------------------------------------------
   Records& records() { return rec_; }
@@ -201,7 +231,7 @@ class HumanoidGeometry {
     if (!edges_[t].empty()) return edges_[t];
     const io::TableSpec& table = sc_.tables[t];
     const double ax = 0.5 * table.size.x(), ay = 0.5 * table.size.y();
-    const double out = 0.45 + 0.5 * volume_.body.box.size.x() - 0.325;
+    const double out = 0.5 * volume_.body.box.size.x() + params_.edge_probe_clearance;
     for (int e = 0; e < 4; ++e) {
       bool ok = false;
       for (double s = -0.8; s <= 0.81 && !ok; s += 0.2) {
@@ -243,13 +273,13 @@ class HumanoidGeometry {
     const Pose2 local = table.pose.inverse() * planar_of(p.world_T_object);
     const Matrix3 world_R_palm = p.world_T_object.linear() * rec_.grasps[g].palm_T_object.inverse().linear();
     const bool side = rec_.grasps[g].kind == "side";
-    if (side && world_R_palm.col(1).z() * drchubo::side_grasp_up_sign(hand_side_) < 0.5) return false;
+    if (side && world_R_palm.col(1).z() * robot_->side_grasp_up_sign(hand_side_) < 0.5) return false;
     const Vector3 heading = side ? Vector3(-world_R_palm.col(2)) : Vector3(world_R_palm.col(0));
     const Pose2 h = Pose2{0, 0, table.pose.yaw}.inverse() * Pose2{heading.x(), heading.y(), 0};
     const double edges[4][3] = {{1, 0, local.x + 0.5 * table.size.x()}, {-1, 0, 0.5 * table.size.x() - local.x},
                                 {0, 1, local.y + 0.5 * table.size.y()}, {0, -1, 0.5 * table.size.y() - local.y}};
     for (const auto& e : edges)
-      if (e[2] <= params_.table_reach + 0.15 && h.x * e[0] + h.y * e[1] > 0.97) return true;
+      if (e[2] <= params_.table_reach + params_.grasp_edge_slack && h.x * e[0] + h.y * e[1] > 0.97) return true;
     return false;
   }
 
@@ -302,7 +332,7 @@ class HumanoidGeometry {
       m.holding_out = pick;
       ++(pick ? counters_.pick : counters_.place);
     } else {
-      m.world_T_palm = drchubo::press_pose(sc_.buttons[subject].position, uniform(ctx.rng, -pi, pi));
+      m.world_T_palm = robot_->press_pose(sc_.buttons[subject].position, uniform(ctx.rng, -pi, pi));
       ++counters_.press;
     }
     // Algorithm 2 (ik/localized_ik.hpp) from the seeds nearest the target, each squared up into a
@@ -401,7 +431,7 @@ class HumanoidGeometry {
   /// For the deferred strategy: a route planned now, with the fields as they are (`fields_on`).
   std::optional<std::vector<Pose2>> plan_route_now(std::size_t from, std::size_t to, bool holding, std::size_t grasp,
                                                    const std::vector<bool>& fields_on, Rng& rng, const StopCondition& stop) {
-    for (std::size_t m = 0; m < field_count(); ++m) with_fields_.set_object_enabled(field_ids_[m], fields_on[m]);
+    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], fields_on[m]);
     field_routes_->clear_roadmap();
     field_holding_routes_->clear_roadmap();
     fields_set_by_state_ = true;
@@ -409,58 +439,19 @@ class HumanoidGeometry {
     const bool ok = walk_avoiding_fields(rec_.stances[from].base, rec_.stances[to].base, holding, grasp,
                                          stop.with_iterations(4 * params_.route_iterations), rng, path);
     fields_set_by_state_ = false;
-    for (std::size_t m = 0; m < field_count(); ++m) with_fields_.set_object_enabled(field_ids_[m], true);
+    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], true);
     field_routes_->clear_roadmap();
     field_holding_routes_->clear_roadmap();
     if (!ok) return std::nullopt;
     return path;
   }
 
-  // --- lazy tests -------------------------------------------------------------------------
-  /// Whether object `p.object` resting at `p` might touch motion m at all: some table top it may
-  /// rest on is within m's reach sphere (objects only ever rest on tables).
-  bool may_touch(const Manipulation& m, std::size_t object) const {
-    const io::ObjectSpec& o = sc_.objects[object];
-    const double r = m.reach_radius + 0.5 * o.size.norm();
-    for (const io::TableSpec& t : sc_.tables) {
-      const Vector3 c = m.reach_center;
-      const Pose2 local = t.pose.inverse() * Pose2{c.x(), c.y(), 0};
-      const double dx = std::max(0.0, std::abs(local.x) - 0.5 * t.size.x());
-      const double dy = std::max(0.0, std::abs(local.y) - 0.5 * t.size.y());
-      const double dz = std::max(0.0, t.size.z() - c.z());
-      if (dx * dx + dy * dy + dz * dz <= r * r) return true;
-    }
-    return false;
-  }
-
-  /// o_i in collision-free-poses(m): object p.object resting at p touches neither the robot's
-  /// links nor the held object anywhere along m's trajectory, nor (for a place) the placed object.
+  // --- lazy tests (humanoid/lazy_tests.hpp) -----------------------------------------------
+  bool may_touch(const Manipulation& m, std::size_t object) const { return humanoid::may_touch(sc_, m, object); }
   bool object_clear_of(const Manipulation& m, const ObjectPose& p) {
-    const io::ObjectSpec& o = sc_.objects[p.object];
-    if (m.type == Manipulation::Type::Place) {
-      const ObjectPose& placed = rec_.poses[m.pose];
-      const io::ObjectSpec& po = sc_.objects[placed.object];
-      if (io::overlaps(io::footprint(o.size, planar_of(p.world_T_object)),
-                       io::footprint(po.size, planar_of(placed.world_T_object)), -0.005))
-        return false;
-    }
-    if ((p.world_T_object.translation() - m.reach_center).norm() > m.reach_radius + 0.5 * o.size.norm())
-      return true;
-    const collision::ObjectId id = probe_objects_[p.object];
-    probe_.set_object_pose(id, p.world_T_object);
-    probe_.set_object_enabled(id, true);
-    const bool holding = m.holding_in || m.holding_out;
-    if (holding) probe_.attach_object(held_object(m.grasp));
-    bool hit = false;
-    for (const Waypoint& w : m.trajectory) {
-      if (probe_.robot_hits_world(w.world_T_frame) || (holding && probe_.held_hits_world(w.world_T_frame))) {
-        hit = true;
-        break;
-      }
-    }
-    if (holding) probe_.detach_object();
-    probe_.set_object_enabled(id, false);
-    return !hit;
+    std::optional<collision::HeldObject> held;
+    if (m.holding_in || m.holding_out) held = held_object(m.grasp);
+    return humanoid::object_clear_of(sc_, world_, rec_, m, p, held);
   }
 
   /// Why a search that ran out of time found nothing, as far as the samples tell: the goal parts
@@ -496,69 +487,13 @@ class HumanoidGeometry {
   }
 
   // --- what the planner reads -------------------------------------------------------------
-  std::vector<std::string> joint_names() const {
-    std::vector<std::string> names;
-    for (const auto& j : robot_->model.joints())
-      if (j.idx_q >= 7 && j.nq == 1) names.push_back(j.name);
-    return names;
-  }
-  io::WalkingGeometry walking_geometry() const {
-    io::WalkingGeometry g;
-    const Vector3 s = volume_.body.box.size;
-    g.box = std::array<double, 2>{s.x(), s.y()};
-    return g;
-  }
-  io::PoseArray pose_array(const Isometry3& T) const {
-    const Quaternion r(T.linear());
-    return {T.translation().x(), T.translation().y(), T.translation().z(), r.w(), r.x(), r.y(), r.z()};
-  }
-  /// A trajectory as plan-file configurations, forward or reversed.
-  std::vector<io::BodyConfiguration> body_configurations(const std::vector<Waypoint>& t, bool reversed) const {
-    std::vector<io::BodyConfiguration> out;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      const VectorX& q = t[reversed ? t.size() - 1 - k : k].q;
-      io::BodyConfiguration c;
-      c.base = {q[0], q[1], q[2], q[6], q[3], q[4], q[5]};
-      for (const auto& j : robot_->model.joints())
-        if (j.idx_q >= 7 && j.nq == 1) c.joints.push_back(q[j.idx_q]);
-      out.push_back(std::move(c));
-    }
-    return out;
-  }
+  const walking::WalkingVolume& walking_volume() const { return volume_; }
   const walking::FootstepParams& footstep_params() const { return footsteps_; }
-  /// A sole rectangle at `sole` is inside the room and clear of obstacles, tables and the fields
-  /// that are on.
-  bool footprint_clear(walking::Foot foot, const Pose2& sole, const std::vector<bool>& fields_on) {
-    const walking::SoleBox sb = walking::sole_box(footsteps_, foot);
-    const Pose2 c = walking::sole_box_pose(footsteps_, foot, sole);
-    for (const double sx : {-1.0, 1.0})
-      for (const double sy : {-1.0, 1.0}) {
-        const Pose2 corner = c * Pose2{sx * sb.hx, sy * sb.hy, 0};
-        if (corner.x < sc_.room.min.x() || corner.x > sc_.room.max.x() || corner.y < sc_.room.min.y() ||
-            corner.y > sc_.room.max.y())
-          return false;
-      }
-    std::vector<collision::ObjectId> ignore;
-    for (std::size_t m = 0; m < field_count(); ++m)
-      if (!fields_on[m]) ignore.push_back(field_ids_[m]);
-    return !with_fields_.shape_hits_world(collision::Box{Vector3(2 * sb.hx, 2 * sb.hy, 0.02)}, c.to_isometry(0.011),
-                                          ignore);
+  bool footprint_clear(walking::Foot foot, const Pose2& sole, const std::vector<bool>& fields_on) const {
+    return world_.footprint_clear(footsteps_, foot, sole, fields_on);
   }
 
  private:
-  static std::shared_ptr<const drchubo::Robot> shared_robot(const std::string& urdf_path) {
-    // Loading a URDF and generating its seeds is done once per process per file ("" is the
-    // bundled one); planners in other threads share the immutable result.
-    static std::mutex mutex;
-    static std::map<std::string, std::shared_ptr<const drchubo::Robot>> loaded;
-    const std::lock_guard<std::mutex> lock(mutex);
-    auto& robot = loaded[urdf_path];
-    if (!robot)
-      robot = urdf_path.empty() ? std::make_shared<const drchubo::Robot>()
-                                : std::make_shared<const drchubo::Robot>(urdf_path);
-    return robot;
-  }
-
   std::optional<std::size_t> fail(std::uint64_t& counter) {
     ++counter;
     return std::nullopt;
@@ -567,55 +502,6 @@ class HumanoidGeometry {
   std::size_t add_stance(const Pose2& base) {
     rec_.stances.push_back({base});
     return rec_.stances.size() - 1;
-  }
-
-  void build_world() {
-    // Walls: the room's edges, 0.2 m thick, outside it.
-    const double t = 0.2, h = 2.0;
-    const Vector2 lo = sc_.room.min, hi = sc_.room.max;
-    const Vector2 mid = 0.5 * (lo + hi), ext = hi - lo;
-    const auto wall = [&](const char* name, double cx, double cy, double sx, double sy) {
-      Isometry3 T = Isometry3::Identity();
-      T.translation() = Vector3(cx, cy, h / 2);
-      statics_.add_object(name, collision::Box{Vector3(sx, sy, h)}, T);
-    };
-    // Names no scenario part can take (a scenario may well call its own box "wall_west").
-    wall("htamp.room.west", lo.x() - t / 2, mid.y(), t, ext.y() + 2 * t);
-    wall("htamp.room.east", hi.x() + t / 2, mid.y(), t, ext.y() + 2 * t);
-    wall("htamp.room.south", mid.x(), lo.y() - t / 2, ext.x() + 2 * t, t);
-    wall("htamp.room.north", mid.x(), hi.y() + t / 2, ext.x() + 2 * t, t);
-    const auto box = [](const io::BoxSpec& b) { return b.pose.to_isometry(0.5 * b.size.z()); };
-    for (const auto& o : sc_.obstacles) statics_.add_object(o.name, collision::Box{o.size}, box(o));
-    for (const auto& tb : sc_.tables) statics_.add_object(tb.name, collision::Box{tb.size}, box(tb));
-    // A field that no button switches and that starts on stays on: a wall like the others, so
-    // that no route through it is ever sampled on a condition nothing can make true.
-    for (const auto& f : sc_.force_fields)
-      if (f.enabled && !switched_by_some_button(f.name))
-        statics_.add_object("htamp.permanent." + f.name, collision::Box{f.size}, f.pose.to_isometry(0.5 * f.size.z()));
-    statics_.set_robot_geometry(robot_->geometry);
-    with_fields_ = statics_;
-    for (const auto& f : sc_.force_fields)
-      field_ids_.push_back(with_fields_.add_object(f.name, collision::Box{f.size}, f.pose.to_isometry(0.5 * f.size.z())));
-    // The probe world: one box per object and per field, all disabled; a test enables one.
-    probe_.set_robot_geometry(robot_->geometry);
-    for (const auto& o : sc_.objects) {
-      const auto id = probe_.add_object(o.name, collision::Box{o.size}, Isometry3::Identity());
-      probe_.set_object_enabled(id, false);
-      probe_objects_.push_back(id);
-    }
-    for (const auto& f : sc_.force_fields) {
-      const auto id = probe_.add_object(f.name, collision::Box{f.size}, f.pose.to_isometry(0.5 * f.size.z()));
-      probe_.set_object_enabled(id, false);
-      probe_fields_.push_back(id);
-    }
-  }
-
-  bool switched_by_some_button(const std::string& field) const {
-    for (const auto& w : sc_.wiring)
-      for (const io::WiringEffect* e : {&w.press_down, &w.press_release})
-        for (const auto* names : {&e->enable, &e->disable})
-          if (std::find(names->begin(), names->end(), field) != names->end()) return true;
-    return false;
   }
 
   void build_records() {
@@ -636,7 +522,7 @@ class HumanoidGeometry {
       rec_.poses.push_back(p);
       initial_pose_.push_back(rec_.poses.size() - 1);
       grasps_of_.emplace_back();
-      for (const auto& [kind, palm_T_object] : drchubo::box_grasps(o.size.z())) {
+      for (const auto& [kind, palm_T_object] : robot_->box_grasps(o.size.z())) {
         rec_.grasps.push_back({i, palm_T_object, kind});
         grasps_of_.back().push_back(rec_.grasps.size() - 1);
       }
@@ -671,18 +557,18 @@ class HumanoidGeometry {
     h.allowed_frames = contact_frames_;  // the validator's set: the hand's body and the wrist body
     return h;
   }
-  void attach_held(std::size_t grasp) { statics_.attach_object(held_object(grasp)); }
-  void detach_held() { statics_.detach_object(); }
+  void attach_held(std::size_t grasp) { world_.statics.attach_object(held_object(grasp)); }
+  void detach_held() { world_.statics.detach_object(); }
 
   bool self_collides(const Eigen::Ref<const VectorX>& q) {
     kin::forward_kinematics(robot_->model, kin_, q);
-    return statics_.robot_hits_self(kin_.world_T_frame);
+    return world_.statics.robot_hits_self(kin_.world_T_frame);
   }
   /// The full check of one configuration against the fixed world (and the held object, if any).
   bool config_collides(const VectorX& q, bool holding) {
     kin::forward_kinematics(robot_->model, kin_, q);
-    return statics_.robot_hits_world(kin_.world_T_frame) || statics_.robot_hits_self(kin_.world_T_frame) ||
-           (holding && (statics_.held_hits_world(kin_.world_T_frame) || statics_.held_hits_robot(kin_.world_T_frame)));
+    return world_.statics.robot_hits_world(kin_.world_T_frame) || world_.statics.robot_hits_self(kin_.world_T_frame) ||
+           (holding && (world_.statics.held_hits_world(kin_.world_T_frame) || world_.statics.held_hits_robot(kin_.world_T_frame)));
   }
   bool arm_in_world_collision(const VectorX& q, bool holding) { return config_collides(q, holding); }
 
@@ -699,7 +585,7 @@ class HumanoidGeometry {
 
   void record_motion(Manipulation& m, std::vector<Waypoint> trajectory, std::size_t grasp, bool holding) {
     Vector3 lo = Vector3::Constant(1e9), hi = Vector3::Constant(-1e9);
-    if (holding) probe_.attach_object(held_object(grasp));
+    if (holding) world_.probe.attach_object(held_object(grasp));
     std::vector<bool> hit(field_count(), false);
     for (Waypoint& w : trajectory) {
       for (const auto& T : w.world_T_frame) {
@@ -708,19 +594,24 @@ class HumanoidGeometry {
       }
       for (std::size_t f = 0; f < field_count(); ++f) {
         if (hit[f]) continue;
-        probe_.set_object_enabled(probe_fields_[f], true);
-        hit[f] = probe_.robot_hits_world(w.world_T_frame) || (holding && probe_.held_hits_world(w.world_T_frame));
-        probe_.set_object_enabled(probe_fields_[f], false);
+        world_.probe.set_object_enabled(world_.probe_fields[f], true);
+        hit[f] = world_.probe.robot_hits_world(w.world_T_frame) || (holding && world_.probe.held_hits_world(w.world_T_frame));
+        world_.probe.set_object_enabled(world_.probe_fields[f], false);
       }
       m.trajectory.push_back(std::move(w));
     }
-    if (holding) probe_.detach_object();
+    if (holding) world_.probe.detach_object();
     for (std::size_t f = 0; f < field_count(); ++f)
       if (hit[f]) m.fields_hit.push_back(f);
-    // Frame origins bound the links to within the largest link's extent (0.35 m covers the
-    // DRC-HUBO's thigh and shank boxes and a held block).
+    // Frame origins bound the links to within the largest link's reach from its frame, and a held
+    // block to within its own reach from the palm.
+    double reach = link_reach_;
+    if (holding) {
+      const Grasp& g = rec_.grasps[grasp];
+      reach = std::max(reach, g.palm_T_object.translation().norm() + 0.5 * sc_.objects[g.object].size.norm());
+    }
     m.reach_center = 0.5 * (lo + hi);
-    m.reach_radius = 0.5 * (hi - lo).norm() + 0.35;
+    m.reach_radius = 0.5 * (hi - lo).norm() + reach;
   }
 
   /// A pick's approach and a place's depart move the body while the object stands free at its
@@ -728,10 +619,10 @@ class HumanoidGeometry {
   /// `contact_reach` of the grasp (the validator's rule, with a 1 cm tighter reach and the
   /// object's full size where the validator shrinks it by 1 mm).
   bool clears_manipulated_object(const std::vector<Waypoint>& path, const Manipulation& m) {
-    static constexpr double contact_reach = 0.09;
-    const collision::ObjectId id = probe_objects_[m.subject];
-    probe_.set_object_pose(id, rec_.poses[m.pose].world_T_object);
-    probe_.set_object_enabled(id, true);
+    const double contact_reach = params_.contact_reach;
+    const collision::ObjectId id = world_.probe_objects[m.subject];
+    world_.probe.set_object_pose(id, rec_.poses[m.pose].world_T_object);
+    world_.probe.set_object_enabled(id, true);
     bool clear = true;
     for (const Waypoint& w : path) {
       const std::vector<Isometry3>& frames = w.world_T_frame;
@@ -740,14 +631,14 @@ class HumanoidGeometry {
       for (const collision::LinkGeometry& l : robot_->geometry.links) {
         if (at_grasp && std::find(contact_frames_.begin(), contact_frames_.end(), l.frame) != contact_frames_.end())
           continue;
-        if (probe_.shape_hits_world(l.shape, frames[static_cast<std::size_t>(l.frame)] * l.frame_T_shape)) {
+        if (world_.probe.shape_hits_world(l.shape, frames[static_cast<std::size_t>(l.frame)] * l.frame_T_shape)) {
           clear = false;
           break;
         }
       }
       if (!clear) break;
     }
-    probe_.set_object_enabled(id, false);
+    world_.probe.set_object_enabled(id, false);
     return clear;
   }
 
@@ -809,7 +700,7 @@ class HumanoidGeometry {
     std::vector<std::size_t> out;
     const double step = free_routes_->resolution();
     for (std::size_t f = 0; f < field_count(); ++f) {
-      probe_.set_object_enabled(probe_fields_[f], true);
+      world_.probe.set_object_enabled(world_.probe_fields[f], true);
       bool hit = false;
       for (std::size_t i = 0; i + 1 < path.size() && !hit; ++i) {
         const Pose2 p = path[i], q = path[i + 1];
@@ -818,11 +709,11 @@ class HumanoidGeometry {
         for (int k = 0; k <= n && !hit; ++k) {
           const double s = static_cast<double>(k) / n;
           const Pose2 x{p.x + s * (q.x - p.x), p.y + s * (q.y - p.y), wrap_angle(p.yaw + s * angle_difference(p.yaw, q.yaw))};
-          hit = probe_.shape_hits_world(v.body.box, walking::WalkingVolume::world_T(x, v.body)) ||
-                (v.held && probe_.shape_hits_world(v.held->box, walking::WalkingVolume::world_T(x, *v.held)));
+          hit = world_.probe.shape_hits_world(v.body.box, walking::WalkingVolume::world_T(x, v.body)) ||
+                (v.held && world_.probe.shape_hits_world(v.held->box, walking::WalkingVolume::world_T(x, *v.held)));
         }
       }
-      probe_.set_object_enabled(probe_fields_[f], false);
+      world_.probe.set_object_enabled(world_.probe_fields[f], false);
       if (hit) out.push_back(f);
     }
     return out;
@@ -830,21 +721,21 @@ class HumanoidGeometry {
 
   io::Scenario sc_;
   GeometryParams params_;
-  std::shared_ptr<const drchubo::Robot> robot_;
+  const R* robot_;
   const ik::SeedStore* seeds_;  ///< params_.seeds or the robot's
   kin::Data kin_;
   ik::WholeBodyIkData<kin::Model> ik_;
-  drchubo::Side hand_side_ = drchubo::Side::left;
+  ScenarioWorld<Backend> world_;
+  walking::FootstepParams footsteps_;
+  double link_reach_ = 0;  ///< link_reach(robot.geometry)
+  Side hand_side_ = Side::left;
   Index palm_ = 0;
-  Backend statics_, with_fields_, probe_;
-  std::vector<collision::ObjectId> field_ids_, probe_objects_, probe_fields_;
   std::vector<Index> contact_frames_;  ///< hand links that may touch the grasped object near the grasp
   walking::WalkingVolume volume_;
   // Empty-handed routes (star) in the fixed world and with every field on (star: whether a way
   // around the fields exists is answered once per stance), and holding routes in both worlds.
   std::unique_ptr<walking::RoutePlanner<Backend>> free_routes_, field_routes_, holding_routes_, field_holding_routes_;
-  std::unique_ptr<walking::StandingPlanner<drchubo::LegIk, Backend>> standing_;
-  walking::FootstepParams footsteps_;
+  std::unique_ptr<walking::StandingPlanner<typename R::LegIk, Backend>> standing_;
   Records rec_;
   std::vector<std::size_t> initial_pose_;
   std::vector<std::vector<std::size_t>> grasps_of_;
@@ -854,7 +745,7 @@ class HumanoidGeometry {
   SamplerCounters counters_;
   std::vector<std::vector<int>> edges_;
   std::set<std::array<std::size_t, 3>> no_way_around_;  // (from, to, grasp): the fields cannot be avoided
-  bool fields_set_by_state_ = false;  ///< with_fields_ holds one state's fields (deferred), not all of them
+  bool fields_set_by_state_ = false;  ///< world_.with_fields holds one state's fields (deferred), not all of them
 };
 
 }  // namespace htamp::humanoid

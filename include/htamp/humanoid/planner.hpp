@@ -61,10 +61,13 @@ inline std::string strategy_name(RouteStrategy s) {
 
 }  // namespace detail_planner
 
-/// Plans `scenario` end to end. Never returns a plan that breaks a constraint the geometry
-/// checks; an unsolved outcome carries `plan.reason` ("timeout", "cancelled", "infeasible: ...").
-template <collision::collision_backend Backend = DefaultBackend>
-PlanOutcome plan_scenario(const io::Scenario& scenario, const PlannerOptions& options) {
+/// Plans `scenario` end to end for `robot` (any humanoid_robot) in collision backend `Backend`
+/// (`prototype` carries the backend's parameters). Never returns a plan that breaks a constraint
+/// the geometry checks; an unsolved outcome carries `plan.reason` ("timeout", "cancelled",
+/// "infeasible: ...").
+template <collision::collision_backend Backend, humanoid_robot R>
+PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const PlannerOptions& options,
+                          const Backend& prototype = Backend{}) {
   const Clock::time_point t0 = Clock::now();
   StopCondition stop;
   stop.set_time_limit(options.time_limit);
@@ -75,15 +78,17 @@ PlanOutcome plan_scenario(const io::Scenario& scenario, const PlannerOptions& op
   plan.scenario = scenario.name;
   plan.strategy = detail_planner::strategy_name(options.strategy);
   plan.seed = options.seed;
+  plan.robot = std::string(robot.name());
 
   GeometryParams gp = options.geometry;
   gp.strategy = options.strategy;
-  HumanoidGeometry<Backend> geo(scenario, gp);
-  plan.joint_names = geo.joint_names();
-  plan.walking_geometry = geo.walking_geometry();
+  using Geometry = HumanoidGeometry<R, Backend>;
+  Geometry geo(robot, scenario, gp, prototype);
+  plan.joint_names = plan_joint_names(robot.model);
+  plan.walking_geometry = plan_walking_geometry(geo.walking_volume());
 
-  HumanoidDomain<HumanoidGeometry<Backend>> domain(geo);
-  static_assert(task::domain<HumanoidDomain<HumanoidGeometry<Backend>>>);
+  HumanoidDomain<Geometry> domain(geo);
+  static_assert(task::domain<HumanoidDomain<Geometry>>);
   task::HbfParams hp = options.hbf;
   hp.samples_per_evaluation = gp.samples_per_evaluation;
   hp.progress_every = options.progress ? options.progress_every : 0;
@@ -150,15 +155,15 @@ PlanOutcome plan_scenario(const io::Scenario& scenario, const PlannerOptions& op
       case place_template: {
         const Manipulation& m = rec.manipulations[a[4].id];
         const ObjectPose& pose = rec.poses[m.pose];
-        std::vector<io::BodyConfiguration> in = geo.body_configurations(m.trajectory, false);
-        std::vector<io::BodyConfiguration> back = geo.body_configurations(m.trajectory, true);
+        std::vector<io::BodyConfiguration> in = body_configurations(robot.model, m.trajectory, false);
+        std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
         if (spec.template_id == pick_template) {
           io::PickAction p;
           p.object = geo.object_name(m.subject);
           p.hand = geo.hand();
           p.stance = rec.stances[m.stance].base;
-          p.hand_pose = geo.pose_array(m.world_T_palm);
-          p.grasp = geo.pose_array(rec.grasps[m.grasp].palm_T_object);
+          p.hand_pose = pose_array(m.world_T_palm);
+          p.grasp = pose_array(rec.grasps[m.grasp].palm_T_object);
           p.approach = std::move(in);
           p.depart = std::move(back);
           plan.actions.push_back(std::move(p));
@@ -179,8 +184,8 @@ PlanOutcome plan_scenario(const io::Scenario& scenario, const PlannerOptions& op
       case press_down_template:
       case press_release_template: {
         const Manipulation& m = rec.manipulations[a[2].id];
-        std::vector<io::BodyConfiguration> there_and_back = geo.body_configurations(m.trajectory, false);
-        std::vector<io::BodyConfiguration> back = geo.body_configurations(m.trajectory, true);
+        std::vector<io::BodyConfiguration> there_and_back = body_configurations(robot.model, m.trajectory, false);
+        std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
         there_and_back.insert(there_and_back.end(), back.begin() + 1, back.end());
         if (spec.template_id == press_down_template)
           plan.actions.push_back(io::PressDownAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
@@ -212,7 +217,7 @@ PlanOutcome plan_scenario(const io::Scenario& scenario, const PlannerOptions& op
 
   // The final state, from HBF's last state.
   const auto& last = result.states.back();
-  plan.final_state.robot = rec.stances[last[HumanoidDomain<HumanoidGeometry<Backend>>::r]->id].base;
+  plan.final_state.robot = rec.stances[last[HumanoidDomain<Geometry>::r]->id].base;
   for (std::size_t j = 0; j < geo.object_count(); ++j) {
     const auto& v = last[domain.o(j)];
     if (!v) return fail("internal: an object is still held at the end");

@@ -1,9 +1,11 @@
 #pragma once
-// The independent plan checker behind `htamp-validate` (issue 7): re-checks an htamp-plan/1 plan
-// against its htamp-scenario/1 scenario with the full DRC-HUBO model, the link geometry and the FCL
-// backend. It calls no planner and trusts nothing the plan says about itself: the world state is
-// rebuilt action by action from the scenario, every configuration goes through forward kinematics,
-// every route is sampled densely. docs/validate.md states each check and its tolerance.
+// The independent plan checker behind `htamp-validate`: re-checks an htamp-plan/1 plan against its
+// htamp-scenario/1 scenario with the robot's full model and link geometry, in a collision world of
+// its own (htamp-validate builds it in FCL with every pair through FCL's narrow phase). Generic over
+// the robot (humanoid_robot) and the backend. It calls no planner and trusts nothing the plan says
+// about itself: the world state is rebuilt action by action from the scenario, every configuration
+// goes through forward kinematics, every route is sampled densely. docs/validate.md states each
+// check and its tolerance.
 
 #include <algorithm>
 #include <array>
@@ -19,11 +21,9 @@
 #include <variant>
 #include <vector>
 
-#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/collision/concepts.hpp"
 #include "htamp/collision/placed_shape.hpp"
 #include "htamp/collision/robot_geometry.hpp"
-#include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/constraints/support_polygon.hpp"
 #include "htamp/core/angles.hpp"
 #include "htamp/core/pose.hpp"
@@ -31,7 +31,7 @@
 #include "htamp/io/scenario.hpp"
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/model.hpp"
-#include "htamp/robots/drchubo/model.hpp"
+#include "htamp/humanoid/concepts.hpp"
 #include "htamp/walking/footsteps.hpp"
 
 namespace htamp::humanoid {
@@ -40,7 +40,7 @@ namespace htamp::humanoid {
 enum class Check : std::uint8_t {
   plan_format,        ///< format string, solved plan without walking geometry, ...
   scenario_name,      ///< the plan is for another scenario
-  robot_model,        ///< the scenario's robot.model does not load as a DRC-HUBO
+  robot_model,        ///< the plan names another robot than the one it is checked against
   joint_names,        ///< a joint_names entry the model does not have
   action_sequence,    ///< an action the state does not allow (pick while holding, unknown name, ...)
   stance,             ///< a standing action's stance is not where the robot stands
@@ -86,7 +86,7 @@ inline const char* to_string(Check c) noexcept {
 /// Tolerances and resolutions. The defaults are issue 7's figures; docs/validate.md explains each.
 struct ValidateOptions {
   /// The robot's configuration at the start (walk-ready, at the scenario's start pose; only its
-  /// joints matter). Default: the bundled robot's walking posture, drchubo::walking_posture.
+  /// joints matter). Default: the robot's walk-ready posture (walk_ready_q).
   std::optional<VectorX> start_posture;
   // Soles of every standing configuration.
   double sole_height = 1e-4;     ///< [m] |z| of each sole frame
@@ -112,10 +112,12 @@ struct ValidateOptions {
   // Walking.
   double route_step = 0.02;      ///< [m] dense route sampling
   double route_turn = 0.02;      ///< [rad]
-  double walking_height = 1.8;   ///< [m] height of the walking geometry from the floor
+  /// [m] height of the walking geometry from the floor. Default: the robot's walking_height().
+  std::optional<double> walking_height;
   double endpoint = 1e-6;        ///< [m, rad] route ends vs stances (the planner copies them)
   double squared_up = 1e-3;      ///< [m, rad] last feet vs the route end's stance feet
-  walking::FootstepParams footsteps{};
+  /// The step limits footsteps are checked against. Default: the robot's footstep_params().
+  std::optional<walking::FootstepParams> footsteps;
   // Final state and goal.
   double final_state_tolerance = 1e-6;  ///< [m, rad]
   double start_position = 0.05, start_angle = 0.1;  ///< goal robot_at_start
@@ -217,10 +219,22 @@ struct Aggregate {
 };
 
 /// The checker: one per validate_plan call. Holds the model, the world and the state walked so far.
+/// What the validator needs of a backend beyond collision_backend, to name what a shape hits: the
+/// pairwise narrow phase and the world's objects (collision::ShapeEngine provides both).
+template <class B>
+concept naming_backend = collision::collision_backend<B> && requires(const B& b, const collision::PlacedShape& s) {
+  { b.narrowphase().intersect(s, s) } -> std::convertible_to<bool>;
+  { b.world().objects() };
+};
+
+template <humanoid_robot R, naming_backend Backend>
 class PlanChecker {
  public:
-  PlanChecker(const io::Scenario& s, const io::Plan& p, const ValidateOptions& o, ValidationReport& r)
-      : s_(s), p_(p), o_(o), r_(r) {}
+  PlanChecker(const R& robot, const io::Scenario& s, const io::Plan& p, const ValidateOptions& o, ValidationReport& r,
+              const Backend& prototype)
+      : humanoid_(robot), s_(s), p_(p), o_(o), r_(r), world_(prototype),
+        steps_(o.footsteps ? *o.footsteps : robot.footstep_params()),
+        walking_height_(o.walking_height ? *o.walking_height : robot.walking_height()) {}
 
   void run() {
     if (!check_header()) return;
@@ -251,6 +265,7 @@ class PlanChecker {
     std::string where;
   };
 
+  const R& humanoid_;  ///< the robot checked against
   const io::Scenario& s_;
   const io::Plan& p_;
   const ValidateOptions& o_;
@@ -260,8 +275,9 @@ class PlanChecker {
   kin::Model model_;
   kin::Data data_;
   collision::RobotGeometry geometry_;
-  backends::FclBackend world_;
-  backends::FclNarrowphase narrow_;
+  Backend world_;
+  walking::FootstepParams steps_;
+  double walking_height_ = 0;
   Index l_sole_ = 0, r_sole_ = 0, palm_ = 0;
   std::vector<Index> hand_frames_;       ///< frames the held object may touch
   std::vector<Index> column_q_;          ///< q index per joint_names entry (-1: unknown)
@@ -290,28 +306,25 @@ class PlanChecker {
   }
 
   bool load_robot() {
-    // The bundled DRC-HUBO, or the scenario's variant of it (robot.model names a URDF file).
-    const std::string urdf = s_.robot.model_path.empty() ? drchubo::urdf_path() : s_.robot.model_path;
-    try {
-      model_ = drchubo::load_model_from(urdf);
-    } catch (const kin::UrdfError& e) {
-      add(Check::robot_model, "robot.model", e.what());
+    if (!p_.robot.empty() && p_.robot != humanoid_.name()) {
+      add(Check::robot_model, "robot", "plan is for robot \"" + p_.robot + "\", checked against \"" +
+                                           std::string(humanoid_.name()) + "\"");
       return false;
     }
+    // A copy of the robot's model and geometry (with the pairs it allows to touch): the checker's
+    // world is its own.
+    model_ = humanoid_.model;
     data_ = kin::Data(model_);
-    l_sole_ = model_.frame_id(drchubo::left_sole_frame);
-    r_sole_ = model_.frame_id(drchubo::right_sole_frame);
-    palm_ = model_.frame_id(s_.robot.hand == io::Side::Left ? drchubo::left_palm_frame : drchubo::right_palm_frame);
+    l_sole_ = humanoid_.sole_frame(Side::left);
+    r_sole_ = humanoid_.sole_frame(Side::right);
+    palm_ = humanoid_.palm(s_.robot.hand == io::Side::Left ? Side::left : Side::right);
     // The held object may touch the hand's body (palm, fingers) and the wrist body it hangs from.
     const kin::JointId hand_body = model_.frame(palm_).parent;
     for (Index f = 0; f < model_.nframes(); ++f) {
       const kin::JointId b = model_.frame(f).parent;
       if (b == hand_body || b == model_.joint(hand_body).parent) hand_frames_.push_back(f);
     }
-    geometry_ = collision::load_robot_geometry(urdf, model_);
-    // The bundled boxes touch at some housings; the walk-ready pose is known free (docs/collision.md).
-    kin::forward_kinematics(model_, data_, drchubo::walk_ready(model_));
-    collision::allow_pairs_colliding_at(geometry_, data_.world_T_frame);
+    geometry_ = humanoid_.geometry;
     world_.set_robot_geometry(geometry_);
 
     column_q_.assign(p_.joint_names.size(), -1);
@@ -321,7 +334,7 @@ class PlanChecker {
         column_q_[k] = model_.idx_q(n);
       } else {
         add(Check::joint_names, "joint_names[" + std::to_string(k) + "]",
-            "\"" + n + "\" is not a joint of the DRC-HUBO URDF; its column is ignored");
+            "\"" + n + "\" is not a joint of the " + std::string(humanoid_.name()) + " model; its column is ignored");
       }
     }
     return true;
@@ -349,10 +362,9 @@ class PlanChecker {
     robot_ = s_.robot.start;
     for (const auto& f : s_.force_fields) fields_[f.name] = f.enabled;
     for (const auto& b : s_.buttons) buttons_[b.name] = b.state;
-    // The robot starts walk-ready at its start pose: the bundled robot's walking posture
-    // (drchubo::walking_posture, robots/drchubo/robot.hpp), the posture its walking volume is
-    // derived from and every walk is made in.
-    VectorX q = o_.start_posture ? *o_.start_posture : drchubo::walking_posture(model_);
+    // The robot starts walk-ready at its start pose: the posture its walking volume is derived
+    // from and every walk is made in.
+    VectorX q = o_.start_posture ? *o_.start_posture : humanoid_.walk_ready_q;
     HTAMP_CHECK(q.size() == model_.nq(), "validate_plan: start_posture has the wrong size");
     set_base(q, robot_.to_isometry() * base_of(q));
     previous_ = Previous{q, robot_, "the start (walk-ready)"};
@@ -389,7 +401,7 @@ class PlanChecker {
     for (const collision::WorldObject& w : world_.world().objects()) {
       if (!w.enabled) continue;
       const collision::PlacedShape o = collision::place(w.shape, w.world_T_object);
-      if (collision::overlaps(q.aabb, o.aabb) && narrow_.intersect(q, o)) out += (out.empty() ? "" : ", ") + w.name;
+      if (collision::overlaps(q.aabb, o.aabb) && world_.narrowphase().intersect(q, o)) out += (out.empty() ? "" : ", ") + w.name;
     }
     return out.empty() ? "?" : out;
   }
@@ -445,7 +457,7 @@ class PlanChecker {
 
     kin::forward_kinematics(model_, data_, q);
     // Soles: flat on the floor at stance * (0, +-w/2, 0).
-    const double half_w = 0.5 * o_.footsteps.stance_width;
+    const double half_w = 0.5 * steps_.stance_width;
     for (int side = 0; side < 2; ++side) {
       const Isometry3& T = data_.world_T_frame[static_cast<std::size_t>(side == 0 ? l_sole_ : r_sole_)];
       const Pose2 want = stance * Pose2{0.0, side == 0 ? half_w : -half_w, 0.0};
@@ -466,11 +478,9 @@ class PlanChecker {
     // Balance: the CoM's ground projection inside the polygon of both soles as they are.
     {
       const Vector3 com = kin::center_of_mass(model_, data_);
-      const constraints::SoleRectangle lrect{drchubo::sole_x_min, drchubo::sole_x_max, drchubo::sole_y_min,
-                                             drchubo::sole_y_max};
       const constraints::SupportPolygon poly = constraints::support_polygon(
-          data_.world_T_frame[static_cast<std::size_t>(l_sole_)], lrect,
-          data_.world_T_frame[static_cast<std::size_t>(r_sole_)], lrect.mirrored_in_y());
+          data_.world_T_frame[static_cast<std::size_t>(l_sole_)], humanoid_.sole_rectangle(Side::left),
+          data_.world_T_frame[static_cast<std::size_t>(r_sole_)], humanoid_.sole_rectangle(Side::right));
       const double d = poly.size >= 3 ? constraints::signed_distance(poly, com.head<2>()).distance
                                       : std::numeric_limits<double>::infinity();
       if (!(d <= -o_.com_margin))
@@ -502,7 +512,7 @@ class PlanChecker {
     for (const collision::LinkGeometry& l : geometry_.links) {
       if (skip_hand && std::find(hand_frames_.begin(), hand_frames_.end(), l.frame) != hand_frames_.end()) continue;
       const collision::PlacedShape ls = collision::place(l.shape, frames[static_cast<std::size_t>(l.frame)] * l.frame_T_shape);
-      if (collision::overlaps(q.aabb, ls.aabb) && narrow_.intersect(q, ls)) out += (out.empty() ? "" : ", ") + l.name;
+      if (collision::overlaps(q.aabb, ls.aabb) && world_.narrowphase().intersect(q, ls)) out += (out.empty() ? "" : ", ") + l.name;
     }
     return out;
   }
@@ -522,7 +532,7 @@ class PlanChecker {
         if (geometry_.allowed.allowed(a.frame, b.frame)) continue;
         const auto pa = collision::place(a.shape, frames[static_cast<std::size_t>(a.frame)] * a.frame_T_shape);
         const auto pb = collision::place(b.shape, frames[static_cast<std::size_t>(b.frame)] * b.frame_T_shape);
-        if (collision::overlaps(pa.aabb, pb.aabb) && narrow_.intersect(pa, pb)) return "links " + a.name + " and " + b.name + " intersect";
+        if (collision::overlaps(pa.aabb, pb.aabb) && world_.narrowphase().intersect(pa, pb)) return "links " + a.name + " and " + b.name + " intersect";
       }
     return "two links intersect";
   }
@@ -630,7 +640,7 @@ class PlanChecker {
   void check_route(const std::vector<Pose2>& route) {
     sync_world();
     world_.detach_object();
-    const double h = o_.walking_height;
+    const double h = walking_height_;
     collision::Shape shape;
     if (p_.walking_geometry.box) shape = collision::Box{Vector3((*p_.walking_geometry.box)[0], (*p_.walking_geometry.box)[1], h)};
     else if (p_.walking_geometry.radius) shape = collision::Cylinder{*p_.walking_geometry.radius, h};
@@ -683,7 +693,7 @@ class PlanChecker {
     std::vector<std::size_t> idx;
     for (std::size_t k = 0; k < p_.footsteps.size(); ++k)
       if (p_.footsteps[k].action == *action_) idx.push_back(k);
-    const walking::FootstepParams& fp = o_.footsteps;
+    const walking::FootstepParams& fp = steps_;
     Pose2 feet[2] = {walking::foot_pose(fp, Foot::Left, from), walking::foot_pose(fp, Foot::Right, from)};
     const bool walks = planar_distance(from, to) > o_.squared_up || yaw_distance(from, to) > o_.squared_up;
     if (idx.empty()) {
@@ -935,18 +945,19 @@ class PlanChecker {
 
 }  // namespace detail_validate
 
-/// Re-checks `plan` against `scenario` (see docs/validate.md for every rule and tolerance).
-/// An unsolved plan gives `solved == false` and its reason, nothing else. Never calls a planner.
-/// Throws htamp::Error only when the bundled model data cannot be loaded.
-inline ValidationReport validate_plan(const io::Scenario& scenario, const io::Plan& plan,
-                                      const ValidateOptions& options = {}) {
+/// Re-checks `plan` against `scenario` for `robot`, in a world of backend `Backend` built from
+/// `prototype` (see docs/validate.md for every rule and tolerance). An unsolved plan gives
+/// `solved == false` and its reason, nothing else. Never calls a planner.
+template <detail_validate::naming_backend Backend, humanoid_robot R>
+ValidationReport validate_plan(const R& robot, const io::Scenario& scenario, const io::Plan& plan,
+                               const ValidateOptions& options = {}, const Backend& prototype = Backend{}) {
   ValidationReport r;
   if (!plan.solved) {
     r.solved = false;
     r.reason = plan.reason.empty() ? "no reason given" : plan.reason;
     return r;
   }
-  detail_validate::PlanChecker(scenario, plan, options, r).run();
+  detail_validate::PlanChecker<R, Backend>(robot, scenario, plan, options, r, prototype).run();
   return r;
 }
 

@@ -146,6 +146,9 @@ struct FinalState {
 struct Plan {
   static constexpr std::string_view format = plan_format;
   std::string scenario;  ///< the scenario's name
+  /// The robot the plan is for, as the scenario's robot.model names it (a plain string; the
+  /// program that reads the plan maps it to a robot). Empty: the file has no `robot` field.
+  std::string robot;
   bool solved = false;
   std::string strategy = "star";  ///< "deferred", "rrt" or "star"
   std::uint64_t seed = 0;
@@ -180,6 +183,7 @@ inline nlohmann::ordered_json plan_to_json(const Plan& p) {
   J j;
   j["format"] = plan_format;
   j["scenario"] = p.scenario;
+  if (!p.robot.empty()) j["robot"] = p.robot;
   j["solved"] = p.solved;
   if (!p.solved) j["reason"] = p.reason;
   j["strategy"] = p.strategy;
@@ -361,12 +365,13 @@ inline Plan parse_plan(std::string_view json_text, const std::string& source_nam
   const Reader rd(source_name, &p.warnings);
   const Json doc = detail::parse_strict(json_text, source_name);
   rd.object(doc, "");
-  rd.check_keys(doc, "", {"format", "scenario", "solved", "strategy", "seed", "stats", "walking_geometry",
+  rd.check_keys(doc, "", {"format", "scenario", "robot", "solved", "strategy", "seed", "stats", "walking_geometry",
                           "joint_names", "actions", "footsteps", "final_state", "reason"});
   const Json& fmt = rd.require(doc, "", "format");
   if (!fmt.is_string() || fmt.get<std::string>() != plan_format)
     rd.fail("format", "expected \"" + std::string(plan_format) + "\", got " + detail::describe(fmt));
   p.scenario = rd.name(rd.require(doc, "", "scenario"), "scenario");
+  if (doc.contains("robot")) p.robot = rd.name(doc.at("robot"), "robot");
   p.solved = rd.boolean(rd.require(doc, "", "solved"), "solved");
   static constexpr std::string_view strategies[] = {"deferred", "rrt", "star"};
   p.strategy = std::string(strategies[rd.choice(rd.require(doc, "", "strategy"), "strategy", {"deferred", "rrt", "star"})]);

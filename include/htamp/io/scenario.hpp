@@ -37,8 +37,11 @@ inline std::string_view to_string(ButtonState b) noexcept {
 }
 
 struct RobotSpec {
-  std::string model = "drchubo";  ///< "drchubo" or a URDF path relative to the scenario file
-  std::string model_path;         ///< that path resolved against the scenario's folder; "" for drchubo
+  /// A bundled robot's name (a bare word: letters, digits, '_' or '-'), which the program that
+  /// reads the scenario maps to a robot, or the path of a URDF file (anything with a '/' or a
+  /// '.'), relative to the scenario file.
+  std::string model;
+  std::string model_path;  ///< a path resolved against the scenario's folder; "" for a name
   Side hand = Side::Left;         ///< the manipulating hand
   Pose2 start;                    ///< base frame on the floor, walk-ready
 };
@@ -418,6 +421,15 @@ inline std::string read_color(const Reader& rd, const Json& j, const std::string
 
 }  // namespace detail
 
+/// Whether robot.model `m` names a bundled robot (a bare word) rather than a URDF file's path.
+inline bool is_robot_name(std::string_view m) {
+  if (m.empty()) return false;
+  for (const char c : m)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-'))
+      return false;
+  return true;
+}
+
 /// Parses and validates scenario text. `source_name` names it in messages (usually the file path);
 /// a URDF model path is resolved against its folder.
 inline Scenario parse_scenario(std::string_view json_text, const std::string& source_name,
@@ -443,10 +455,10 @@ inline Scenario parse_scenario(std::string_view json_text, const std::string& so
     rd.check_keys(j, "robot", {"model", "hand", "start"});
     const Json& m = rd.require(j, "robot", "model");
     if (!m.is_string() || m.get<std::string>().empty())
-      rd.fail("robot.model", "expected \"drchubo\" or the path of a URDF file, got " + detail::describe(m));
+      rd.fail("robot.model", "expected a bundled robot's name or the path of a URDF file, got " + detail::describe(m));
     s.robot.model = m.get<std::string>();
     if (s.robot.model.find('\0') != std::string::npos) rd.fail("robot.model", "expected a path without NUL bytes");
-    if (s.robot.model != "drchubo") {
+    if (!is_robot_name(s.robot.model)) {
       const std::filesystem::path base = std::filesystem::path(source_name).parent_path();
       s.robot.model_path = (base / s.robot.model).lexically_normal().string();
     }
@@ -596,7 +608,7 @@ inline Scenario load_scenario(const std::string& path, const ScenarioOptions& op
   if (opt.check_model_file && !s.robot.model_path.empty()) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(s.robot.model_path, ec))
-      throw InputError(path, "robot.model", "expected \"drchubo\" or the path of a URDF file; \"" +
+      throw InputError(path, "robot.model", "expected a bundled robot's name or the path of a URDF file; \"" +
                                                 s.robot.model_path + "\" is not a file");
   }
   return s;

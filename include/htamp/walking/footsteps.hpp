@@ -23,25 +23,35 @@ struct Footstep {
   Pose2 pose;
 };
 
-/// Limits of one step, stated for the DRC-HUBO (a slow quasi-static walker): the swing foot's
-/// landing pose in the frame of the stance foot it steps past.
+/// Limits of one step of a robot's walking controller: the swing foot's landing pose in the frame of
+/// the stance foot it steps past. No defaults: they are facts of a robot (its footstep_params(),
+/// walking/concepts.hpp); a zero limit is refused by plan_footsteps.
 struct FootstepParams {
-  double stance_width = 0.177;    ///< lateral sole spacing when standing (2 x 0.0885 m hip offset)
+  double stance_width = 0;  ///< lateral sole spacing when standing walk-ready (m)
   /// Stance-centre advance per step along the heading (m): each foot moves twice this per its own
   /// step. Short steps keep the walking volume shallow (it covers half an increment either way).
-  double max_forward = 0.15;
-  double max_backward = 0.12;     ///< stance-centre retreat per step (m)
+  double max_forward = 0;
+  double max_backward = 0;  ///< stance-centre retreat per step (m)
   /// Stance-centre sidestep per step (m). Feet alternate, so each foot moves twice this sideways
-  /// (the soles are 0.134 m wide and stand 0.177 m apart: the closing foot keeps a 1 cm gap)
   /// per its own step, and the trailing foot closes to stance_width - max_lateral from the lead.
-  double max_lateral = 0.025;
-  double max_turn = 0.20;         ///< heading change per step (rad)
+  double max_lateral = 0;
+  double max_turn = 0;      ///< heading change per step (rad)
   /// Sole rectangle in the sole frame (left; the right is mirrored in y), for overlap checks.
-  double sole_x_min = -0.0758, sole_x_max = 0.1368, sole_y_min = -0.0670, sole_y_max = 0.0770;
+  double sole_x_min = 0, sole_x_max = 0, sole_y_min = 0, sole_y_max = 0;
   /// Validation bounds of the swing foot relative to the stance foot (x forward, y toward the
   /// swing side, yaw): looser than the generation limits so rounding never trips them.
-  double rel_x_min = -0.26, rel_x_max = 0.52, rel_y_min = 0.12, rel_y_max = 0.40, rel_yaw_max = 0.62;
+  double rel_x_min = 0, rel_x_max = 0, rel_y_min = 0, rel_y_max = 0, rel_yaw_max = 0;
 };
+
+/// Empty when `p` can plan footsteps (positive step limits and stance width, a sole rectangle of
+/// positive size), else what is missing.
+inline std::string footstep_params_problem(const FootstepParams& p) {
+  if (!(p.stance_width > 0)) return "stance_width must be positive";
+  if (!(p.max_forward > 0 && p.max_backward > 0 && p.max_lateral > 0 && p.max_turn > 0))
+    return "max_forward, max_backward, max_lateral and max_turn must be positive";
+  if (!(p.sole_x_max > p.sole_x_min && p.sole_y_max > p.sole_y_min)) return "the sole rectangle is empty";
+  return {};
+}
 
 /// The sole rectangle's centre offset and half extents in the sole frame of `foot`.
 struct SoleBox {
@@ -172,6 +182,10 @@ FootstepResult plan_footsteps(const std::vector<Pose2>& route, const FootstepPar
   // along a segment the local sidestep drifts, so a walk that breaks a step limit is re-densified
   // (twice, three, four times as many increments) before it is declared infeasible.
   FootstepResult out;
+  if (std::string why = footstep_params_problem(p); !why.empty()) {
+    out.failure = "footstep parameters: " + why;
+    return out;
+  }
   for (int density = 1; density <= 4; ++density) {
     out = detail_footsteps::walk(route, p, density, footprint_clear);
     if (out.ok() || out.failure.find("footprint") != std::string::npos) break;

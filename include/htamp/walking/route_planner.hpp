@@ -7,7 +7,7 @@
 // SE(2) metric |dxy| + w |dyaw| (w = yaw_weight), i.e. by default <= 0.025 m of translation and
 // <= 0.05 rad of yaw (w = 0.5 m/rad). Any pose between two checked ones is within resolution / 2 of
 // one of them, and a point of the volume at planar radius r then moves at most
-// delta = max(1, r / w) * resolution / 2 (0.015 m for the DRC-HUBO body box, r = 0.59 m). The check
+// delta = max(1, r / w) * resolution / 2 (0.015 m for a body box of planar radius r = 0.59 m). The check
 // uses the volume grown by delta on every horizontal side, so every pose along every edge, not only
 // the checked ones, clears the world with the nominal volume.
 

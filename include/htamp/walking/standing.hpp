@@ -44,9 +44,7 @@
 #include "htamp/planning/rrt/rrt_connect.hpp"
 #include "htamp/planning/simplify.hpp"
 #include "htamp/planning/spaces/real_vector_space.hpp"
-#include "htamp/robots/drchubo/leg_ik.hpp"
-#include "htamp/robots/drchubo/limb_chain.hpp"
-#include "htamp/robots/drchubo/model.hpp"
+#include "htamp/walking/concepts.hpp"
 #include "htamp/walking/walking_volume.hpp"
 
 namespace htamp::walking {
@@ -445,24 +443,17 @@ class StandingPlanner {
   std::size_t projections_ = 0;
 };
 
-// --- DRC-HUBO convenience ---
-
-/// The DRC-HUBO's two leg solvers and their StandingLeg bindings (left, right), owned together.
-struct DrcHuboLegs {
-  std::unique_ptr<drchubo::LegIk> left, right;
-  std::vector<StandingLeg<drchubo::LegIk>> legs;
-
-  explicit DrcHuboLegs(const kin::Model& model)
-      : left(std::make_unique<drchubo::LegIk>(drchubo::leg_chain(model, drchubo::Side::left))),
-        right(std::make_unique<drchubo::LegIk>(drchubo::leg_chain(model, drchubo::Side::right))) {
-    const Index pelvis = model.frame_id(drchubo::pelvis_frame);
-    const auto rect = [](const drchubo::SoleRectangle& r) {
-      return constraints::SoleRectangle{r.x_min, r.x_max, r.y_min, r.y_max};
-    };
-    legs.push_back({left.get(), pelvis, model.frame_id(drchubo::left_sole_frame), rect(drchubo::left_sole_rectangle)});
-    legs.push_back({right.get(), pelvis, model.frame_id(drchubo::right_sole_frame), rect(drchubo::right_sole_rectangle)});
+/// A walking robot's two legs (left, right) as StandingLegs: its leg solvers, pelvis and soles.
+template <walking_robot R>
+std::vector<StandingLeg<typename R::LegIk>> standing_legs(const R& robot) {
+  std::vector<StandingLeg<typename R::LegIk>> legs;
+  for (const Side side : {Side::left, Side::right}) {
+    const auto& leg = robot.limbs.legs[side == Side::left ? 0 : 1];
+    HTAMP_CHECK(leg.tip_frame == robot.sole_frame(side), "standing_legs: a leg's tip frame is not its sole frame");
+    legs.push_back({leg.ik, leg.base_frame, leg.tip_frame, robot.sole_rectangle(side)});
   }
-};
+  return legs;
+}
 
 /// The walk-ready posture `q_walk_ready` (its upper body and its pelvis height and offset over its
 /// own soles) placed so that its soles are exactly at the given poses: the pelvis over their
@@ -505,20 +496,13 @@ std::optional<VectorX> walk_ready_at(const kin::Model& model, const std::vector<
   return q;
 }
 
-/// DRC-HUBO: drchubo::walk_ready(model) placed at the two sole poses.
-inline std::optional<VectorX> walk_ready_at(const kin::Model& model, const Isometry3& world_T_left_sole,
-                                            const Isometry3& world_T_right_sole,
-                                            const StandingParams& params = {}) {
-  const DrcHuboLegs legs(model);
-  return walk_ready_at(model, legs.legs, drchubo::walk_ready(model), world_T_left_sole,
-                       world_T_right_sole, params);
-}
-
-/// DRC-HUBO: walk-ready standing at walking base pose `base` (soles at foot_pose of FootstepParams).
-inline std::optional<VectorX> walk_ready_at(const kin::Model& model, const Pose2& base,
-                                            const FootstepParams& steps = {},
-                                            const StandingParams& params = {}) {
-  return walk_ready_at(model, foot_pose(steps, Foot::Left, base).to_isometry(),
+/// A walking robot's walk-ready posture standing at walking base pose `base` (the soles at
+/// foot_pose of its footstep parameters).
+template <walking_robot R>
+std::optional<VectorX> walk_ready_at(const R& robot, const Pose2& base, const StandingParams& params = {}) {
+  const FootstepParams steps = robot.footstep_params();
+  return walk_ready_at(robot.model, standing_legs(robot), robot.walk_ready_q,
+                       foot_pose(steps, Foot::Left, base).to_isometry(),
                        foot_pose(steps, Foot::Right, base).to_isometry(), params);
 }
 

@@ -33,7 +33,7 @@
 #include "htamp/core/pose.hpp"
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/model.hpp"
-#include "htamp/robots/drchubo/model.hpp"
+#include "htamp/walking/concepts.hpp"
 #include "htamp/walking/footsteps.hpp"
 
 namespace htamp::walking {
@@ -99,13 +99,15 @@ struct WalkingVolume {
 };
 
 struct WalkingVolumeParams {
-  FootstepParams steps{};  ///< the step limits the footstep planner keeps
   double com_margin = 0.01;  ///< CoM inside the stance sole by this much (ik::StanceTolerances)
   double margin = 0.01;      ///< added on every side: sway overshoot, coarse primitives
-  std::string left_sole = std::string(drchubo::left_sole_frame);
-  std::string right_sole = std::string(drchubo::right_sole_frame);
-  /// First joints of the legs: the bodies below them are the leg links.
-  std::vector<std::string> leg_roots{"LHY", "RHY"};
+};
+
+/// What the volume is derived from besides the model, its posture and geometry: the sole frames
+/// (left, right), the pelvis frame the legs hang from, and the gait's step limits.
+struct WalkingVolumeSource {
+  Index left_sole = 0, right_sole = 0, pelvis = 0;
+  FootstepParams steps{};
 };
 
 namespace detail_volume {
@@ -123,6 +125,15 @@ inline Extents rotated(const Extents& e, double yaw) {
     out.add(R * Vector3(i & 1 ? e.hi.x() : e.lo.x(), i & 2 ? e.hi.y() : e.lo.y(),
                         i & 4 ? e.hi.z() : e.lo.z()));
   return out;
+}
+// The first joint of the chain from the pelvis body to `frame`'s body: the leg's root joint.
+inline kin::JointId chain_root(const kin::Model& m, Index pelvis_frame, Index frame) {
+  const kin::JointId pelvis = m.frame(pelvis_frame).parent;
+  kin::JointId j = m.frame(frame).parent;
+  HTAMP_CHECK(j != pelvis, "derive_walking_volume: a sole frame is on the pelvis body");
+  while (j >= 0 && m.joint(j).parent != pelvis) j = m.joint(j).parent;
+  HTAMP_CHECK(j >= 0, "derive_walking_volume: a sole frame does not hang from the pelvis");
+  return j;
 }
 inline bool below(const kin::Model& m, kin::JointId j, std::span<const kin::JointId> roots) {
   for (; j >= 0; j = m.joint(j).parent)
@@ -143,17 +154,19 @@ inline Pose2 base_of_soles(const Isometry3& world_T_left, const Isometry3& world
 inline WalkingVolume derive_walking_volume(const kin::Model& model,
                                            const Eigen::Ref<const VectorX>& q_walk_ready,
                                            const collision::RobotGeometry& geometry,
-                                           const WalkingVolumeParams& p = {}) {
+                                           const WalkingVolumeSource& src, const WalkingVolumeParams& p = {}) {
   HTAMP_CHECK(!geometry.links.empty(), "derive_walking_volume: no link geometry");
+  HTAMP_CHECK(footstep_params_problem(src.steps).empty(), "derive_walking_volume: footstep parameters: " +
+                                                              footstep_params_problem(src.steps));
   kin::Data data(model);
   kin::forward_kinematics(model, data, q_walk_ready);
-  const Isometry3& wl = kin::frame_placement(model, data, model.frame_id(p.left_sole));
-  const Isometry3& wr = kin::frame_placement(model, data, model.frame_id(p.right_sole));
+  const Isometry3& wl = kin::frame_placement(model, data, src.left_sole);
+  const Isometry3& wr = kin::frame_placement(model, data, src.right_sole);
   const Pose2 base = base_of_soles(wl, wr);
   const Isometry3 base_T_world = base.to_isometry(0.5 * (wl.translation().z() + wr.translation().z())).inverse();
 
-  std::vector<kin::JointId> roots;
-  for (const std::string& r : p.leg_roots) roots.push_back(model.joint_id(r));
+  const std::vector<kin::JointId> roots{detail_volume::chain_root(model, src.pelvis, src.left_sole),
+                                       detail_volume::chain_root(model, src.pelvis, src.right_sole)};
 
   WalkingVolumeDerivation d;
   // Mass above the hips and the CoM, in the base frame.
@@ -177,7 +190,7 @@ inline WalkingVolume derive_walking_volume(const kin::Model& model,
 
   // Legs: each foot within half an increment of the feet's midpoint (it swings from half behind to
   // half ahead of it; both feet stay on the route between two stance centres).
-  const FootstepParams& s = p.steps;
+  const FootstepParams& s = src.steps;
   d.foot_forward = 0.5 * s.max_forward;
   d.foot_backward = 0.5 * s.max_forward;  // while walking forward the trailing foot is behind too
   // Sidestepping opens the feet to stance_width + max_lateral and closes them to stance_width -
@@ -232,11 +245,12 @@ inline WalkingVolume derive_walking_volume(const kin::Model& model,
   return v;
 }
 
-/// The DRC-HUBO's walking volume: the bundled model, its walk-ready stance and URDF geometry.
-inline WalkingVolume drchubo_walking_volume(const WalkingVolumeParams& p = {}) {
-  const kin::Model model = drchubo::load_model();
-  const collision::RobotGeometry g = collision::load_robot_geometry(drchubo::urdf_path(), model);
-  return derive_walking_volume(model, drchubo::walk_ready(model), g, p);
+/// A walking robot's volume: its model, walk-ready posture, link geometry and step limits.
+template <walking_robot R>
+WalkingVolume derive_walking_volume(const R& robot, const WalkingVolumeParams& p = {}) {
+  const WalkingVolumeSource src{robot.sole_frame(Side::left), robot.sole_frame(Side::right),
+                                robot.limbs.legs[0].base_frame, robot.footstep_params()};
+  return derive_walking_volume(robot.model, robot.walk_ready_q, robot.geometry, src, p);
 }
 
 /// The volume while holding an object: `size` (full extents) at `base_T_object`, the object's pose

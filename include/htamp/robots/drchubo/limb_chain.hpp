@@ -155,7 +155,7 @@ inline LimbChain limb_chain_from_model(const kin::Model& model, std::string_view
 
 // --- DRC-HUBO limbs (joint names, frames and offsets from robots/drchubo/model.hpp) ---
 
-enum class Side { left, right };
+using Side = htamp::Side;
 
 inline std::span<const std::string_view, 6> leg_joint_names(Side s) noexcept {
   return s == Side::left ? std::span<const std::string_view, 6>(left_leg_joints)

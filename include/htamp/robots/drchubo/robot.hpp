@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "htamp/collision/robot_geometry.hpp"
+#include "htamp/humanoid/concepts.hpp"
 #include "htamp/constraints/support_polygon.hpp"
 #include "htamp/constraints/tsr.hpp"
 #include "htamp/ik/localized_ik.hpp"
@@ -20,6 +21,7 @@
 #include "htamp/robots/drchubo/leg_ik.hpp"
 #include "htamp/robots/drchubo/limb_chain.hpp"
 #include "htamp/robots/drchubo/model.hpp"
+#include "htamp/walking/concepts.hpp"
 
 namespace htamp::drchubo {
 
@@ -89,12 +91,43 @@ inline VectorX walking_posture(const kin::Model& model) {
   return q;
 }
 
+/// The DRC-HUBO's step limits (a slow quasi-static walker): its stance width is twice the
+/// 0.0885 m hip offset; steps are short so the walking volume stays shallow (it covers half a
+/// step either way); the soles (0.134 m wide) keep a 1 cm gap when the trailing foot closes in by
+/// max_lateral. The validation bounds are looser than the generation limits so rounding never
+/// trips them.
+inline walking::FootstepParams footstep_params() {
+  walking::FootstepParams p;
+  p.stance_width = 0.177;
+  p.max_forward = 0.15;
+  p.max_backward = 0.12;
+  p.max_lateral = 0.025;
+  p.max_turn = 0.20;
+  p.sole_x_min = sole_x_min;
+  p.sole_x_max = sole_x_max;
+  p.sole_y_min = sole_y_min;
+  p.sole_y_max = sole_y_max;
+  p.rel_x_min = -0.26;
+  p.rel_x_max = 0.52;
+  p.rel_y_min = 0.12;
+  p.rel_y_max = 0.40;
+  p.rel_yaw_max = 0.62;
+  return p;
+}
+
+/// The height of the DRC-HUBO's walking volume as the validator extrudes a plan's planar walking
+/// geometry (m): above the head at walk-ready.
+inline constexpr double walking_height = 1.8;
+
 /// Everything the planners need of the DRC-HUBO. Build once (loads the URDF, generates seeds);
 /// the members are immutable afterwards, so one Robot serves any number of planners.
 /// `Robot()` is the bundled model; `Robot(path)` reads a variant of it (its own limits, inertias,
 /// link boxes, limb lengths) and throws kin::UrdfError naming the file and what does not fit: a
 /// broken URDF, a missing DRC-HUBO joint or link, limbs whose axes the closed-form IK cannot solve.
 struct Robot {
+  using LegIk = drchubo::LegIk;
+  using ArmIk = drchubo::ArmIk;
+
   kin::Model model;
   std::unique_ptr<LegIk> left_leg, right_leg;
   std::unique_ptr<ArmIk> left_arm, right_arm;
@@ -155,8 +188,19 @@ struct Robot {
 
  public:
 
-  Index palm(Side s) const { return s == Side::left ? l_palm : r_palm; }
-  std::string_view palm_name(Side s) const { return palm_frame(s); }
+  // --- walking::walking_robot and humanoid::humanoid_robot (their requirements, by number) ---
+  static std::string_view name() { return "drchubo"; }                                   // h10
+  Index sole_frame(Side s) const { return s == Side::left ? l_sole : r_sole; }            // w4
+  static constraints::SoleRectangle sole_rectangle(Side s) {                              // w4
+    return sole(s == Side::left ? left_sole_rectangle : right_sole_rectangle);
+  }
+  static walking::FootstepParams footstep_params() { return drchubo::footstep_params(); }  // w7
+  Index palm(Side s) const { return s == Side::left ? l_palm : r_palm; }                  // h3
+  std::string_view palm_name(Side s) const { return palm_frame(s); }                      // h3
+  static humanoid::BoxGrasps box_grasps(double height) { return drchubo::box_grasps(height); }  // h4
+  static double side_grasp_up_sign(Side s) { return drchubo::side_grasp_up_sign(s); }     // h4
+  static Isometry3 press_pose(const Vector3& p, double yaw) { return drchubo::press_pose(p, yaw); }  // h5
+  static double walking_height() { return drchubo::walking_height; }                      // h9
 
   /// `q`'s joints with its root placed so that the walking base is at `base`.
   VectorX at_base(const Pose2& base, const VectorX& q) const {
@@ -236,5 +280,8 @@ struct Robot {
     seeds.add({"right_walk_ready", std::string(right_palm_frame), walk_ready_q});
   }
 };
+
+static_assert(walking::walking_robot<Robot>);
+static_assert(humanoid::humanoid_robot<Robot>);
 
 }  // namespace htamp::drchubo

@@ -1,0 +1,42 @@
+#pragma once
+// The bundled robots by name: what a program does with a scenario's robot.model. A bundled name
+// gives that robot; a URDF path gives a variant of a bundled robot (its own limits, inertias, link
+// geometry, limb lengths), checked for the structure the robot's planners name. The planners
+// themselves know no robot: a program visits the loaded one with a generic lambda.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "htamp/kinematics/urdf.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
+
+namespace htamp::robots {
+
+/// The names robot.model may give (htamp-scenario/1).
+inline constexpr std::array<std::string_view, 1> bundled_names{"drchubo"};
+
+/// One loaded robot of any bundled kind.
+using AnyRobot = std::variant<drchubo::Robot>;
+
+/// Loads a scenario's robot: `model` is robot.model as written, `model_path` the path it names
+/// resolved against the scenario's folder ("" for a bundled name). Throws kin::UrdfError (a URDF
+/// that is not a variant of a bundled robot, naming the file and what does not fit) or
+/// htamp::Error (an unknown name, listing the bundled ones).
+inline std::unique_ptr<const AnyRobot> load_robot(const std::string& model, const std::string& model_path) {
+  if (!model_path.empty()) return std::make_unique<const AnyRobot>(std::in_place_type<drchubo::Robot>, model_path);
+  if (model == "drchubo") return std::make_unique<const AnyRobot>(std::in_place_type<drchubo::Robot>);
+  std::string names;
+  for (const std::string_view n : bundled_names) names += (names.empty() ? "\"" : ", \"") + std::string(n) + "\"";
+  throw Error("no bundled robot is named \"" + model + "\" (bundled: " + names + "; or the path of a URDF file)");
+}
+
+/// Calls f(robot) with the loaded robot as its own type.
+template <class F>
+decltype(auto) visit(const AnyRobot& robot, F&& f) {
+  return std::visit(std::forward<F>(f), robot);
+}
+
+}  // namespace htamp::robots
