@@ -29,7 +29,9 @@
 #include <string>
 #include <vector>
 
+#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/scenario.hpp"
 #include "support/report.hpp"
@@ -70,7 +72,8 @@ io::Scenario blocks_instance(int n) {
                   "of red blocks 8 cm apart; blue_2 has a red block behind it (the paper's layout); every further "
                   "blue block stands " + fmt("%.2f", pitch) + " m further along A with one red block behind it "
                   "(odd) or one on either side (even). The tables are " + fmt("%.2f", len) + " m long.";
-  s.robot.hand = io::Side::Left;
+  s.robot.hand = io::Side::left;
+  s.robot.model = "drchubo";
   s.robot.start = Pose2{0.0, 0.0, 0.0};
   const double top = base_len / 2 + pitch * extra;  // world y of the tables' +y ends
   s.room = {Vector2(-3.0, -2.5), Vector2(3.0, std::max(2.5, top + 1.9))};
@@ -112,6 +115,7 @@ io::Scenario gates_instance(int k) {
                   " in a row, 2.4 m apart, each with a 1.2 m doorway closed by an enabled force field; the button "
                   "on the near side of wall i switches field i off. Bring the green block from table far, behind "
                   "the last wall, to table near in the first room.";
+  s.robot.model = "drchubo";
   s.robot.start = Pose2{0.0, 0.0, 0.0};
   const double far_x = wall_x(k) + 1.8;
   s.room = {Vector2(-half, -2.5), Vector2(wall_x(k) + 2.8, 2.5)};
@@ -445,6 +449,9 @@ bool parse_int(const std::string& s, int& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The bundled DRC-HUBO; plans re-checked as htamp-validate does (every pair through FCL).
+  const drchubo::Robot hubo;
+  const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly});
   int trials = 5;
   double time_limit = 60.0;
   std::vector<std::string> families{"blocks", "gates"};
@@ -542,23 +549,12 @@ int main(int argc, char** argv) {
     }
   }
 
-  // The robot model and its grasp seeds are loaded once per process, in the first planner's
-  // constructor: a throw-away call pays for that, so the first instance's first seed does not.
-  if (!instances.empty()) {
-    humanoid::PlannerOptions o;
-    o.time_limit = 1e-3;
-    const auto t0 = std::chrono::steady_clock::now();
-    (void)humanoid::plan_scenario(instances.front().scenario, o);
-    std::fprintf(stderr, "  warm-up (robot model and seeds loaded, not counted): %.2f s\n",
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-
   for (Instance& in : instances) {
     for (int seed = 1; seed <= trials; ++seed) {
       humanoid::PlannerOptions o;  // star routes, the default search
       o.seed = static_cast<std::uint64_t>(seed);
       o.time_limit = time_limit;
-      const humanoid::PlanOutcome out = humanoid::plan_scenario(in.scenario, o);
+      const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(hubo, in.scenario, o);
       ++in.trials;
       const humanoid::SamplerCounters& c = out.counters;
       const double samples = static_cast<double>(c.pick + c.place + c.press + c.move);
@@ -572,7 +568,7 @@ int main(int argc, char** argv) {
         in.seconds_all.push_back(std::max(out.plan.stats.planning_time_s, time_limit));
         continue;
       }
-      const humanoid::ValidationReport report = humanoid::validate_plan(in.scenario, out.plan);
+      const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(hubo, in.scenario, out.plan, {}, fcl_only);
       if (!report.valid()) {
         std::fprintf(stderr, "bench_growth: %s seed %d: the plan is INVALID (%zu violations)\n", in.name.c_str(), seed,
                      report.violations.size());

@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/scenario.hpp"
 #include "support/report.hpp"
@@ -39,6 +41,9 @@ struct Cell {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The bundled DRC-HUBO; plans re-checked as htamp-validate does (every pair through FCL).
+  const drchubo::Robot hubo;
+  const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly});
   int trials = 20;
   double time_limit = 60.0;
   std::vector<std::string> scenarios{"blocks", "swap", "puzzle"}, strategies{"star", "rrt", "deferred"};
@@ -70,12 +75,12 @@ int main(int argc, char** argv) {
         o.strategy = strategy_of(strategy);
         o.seed = static_cast<std::uint64_t>(seed);
         o.time_limit = time_limit;
-        const humanoid::PlanOutcome out = humanoid::plan_scenario(sc, o);
+        const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(hubo, sc, o);
         ++cell.trials;
         std::fprintf(stderr, "  %s %s seed %d: %s, %.2f s\n", name.c_str(), strategy.c_str(), seed,
                      out.solved() ? "solved" : out.plan.reason.c_str(), out.plan.stats.planning_time_s);
         if (!out.solved()) continue;
-        const humanoid::ValidationReport report = humanoid::validate_plan(sc, out.plan);
+        const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(hubo, sc, out.plan, {}, fcl_only);
         if (!report.valid()) {
           std::fprintf(stderr, "bench_scenarios: %s %s seed %d: the plan is INVALID (%zu violations)\n", name.c_str(),
                        strategy.c_str(), seed, report.violations.size());

@@ -25,7 +25,7 @@
 #include "htamp/collision/robot_geometry.hpp"
 #include "htamp/ik/localized_ik.hpp"
 #include "htamp/ik/whole_body_ik.hpp"
-#include "htamp/robots/drchubo/arm_ik.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/walking/footsteps.hpp"
 #include "htamp/walking/route_planner.hpp"
 #include "htamp/walking/standing.hpp"
@@ -40,6 +40,11 @@ namespace col = htamp::collision;
 
 Isometry3 at(double x, double y, double z, double yaw = 0) { return Pose2{x, y, yaw}.to_isometry(z); }
 
+const drchubo::Robot& hubo_robot() {
+  static const drchubo::Robot robot;
+  return robot;
+}
+
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -50,7 +55,8 @@ struct Standing {
 };
 
 std::pair<Standing, Standing> bench_standing() {
-  const kin::Model model = drchubo::load_model();
+  const drchubo::Robot& hubo = hubo_robot();  // its leg solvers; the bench stance and world are this benchmark's own
+  const kin::Model& model = hubo.model;
   col::RobotGeometry geometry = col::load_robot_geometry(drchubo::urdf_path(), model);
   const VectorX walk_ready = drchubo::walk_ready(model);
   {
@@ -58,13 +64,13 @@ std::pair<Standing, Standing> bench_standing() {
     kin::forward_kinematics(model, d, walk_ready);
     col::allow_pairs_colliding_at(geometry, d.world_T_frame);
   }
-  const DrcHuboLegs legs(model);
+  const std::vector<StandingLeg<drchubo::LegIk>> legs = standing_legs(hubo);
   const drchubo::ArmIk left_arm(drchubo::arm_chain(model, drchubo::Side::left));
   const drchubo::ArmIk right_arm(drchubo::arm_chain(model, drchubo::Side::right));
   const Index pelvis = model.frame_id(drchubo::pelvis_frame), torso = model.frame_id(drchubo::torso_frame);
   const Index r_palm = model.frame_id(drchubo::right_palm_frame), l_palm = model.frame_id(drchubo::left_palm_frame);
   ik::HumanoidLimbs<drchubo::LegIk, drchubo::ArmIk> limbs;
-  limbs.legs = {{legs.left.get(), pelvis, legs.legs[0].sole_frame}, {legs.right.get(), pelvis, legs.legs[1].sole_frame}};
+  limbs.legs = {{hubo.left_leg.get(), pelvis, legs[0].sole_frame}, {hubo.right_leg.get(), pelvis, legs[1].sole_frame}};
   limbs.arms = {{&left_arm, torso, l_palm}, {&right_arm, torso, r_palm}};
 
   backends::FclBackend b;
@@ -84,7 +90,7 @@ std::pair<Standing, Standing> bench_standing() {
     free(i, 0) = -std::numeric_limits<double>::infinity();
     free(i, 1) = std::numeric_limits<double>::infinity();
   }
-  for (const auto& l : legs.legs)
+  for (const auto& l : legs)
     c.feet.push_back({l.sole_frame, constraints::make_tsr(Isometry3::Identity(), Isometry3::Identity(), free), l.sole});
   kin::Data d0(model);
   kin::forward_kinematics(model, d0, walk_ready);
@@ -105,7 +111,7 @@ std::pair<Standing, Standing> bench_standing() {
     grasps.push_back(*q);
   }
 
-  StandingPlanner<drchubo::LegIk, backends::FclBackend> planner(model, legs.legs, b);
+  StandingPlanner<drchubo::LegIk, backends::FclBackend> planner(model, legs, b);
   const auto run = [&](const std::vector<VectorX>& goals, bool place_walk_ready, const char* name) {
     Standing s;
     std::vector<double> ms, configs;
@@ -117,8 +123,8 @@ std::pair<Standing, Standing> bench_standing() {
       const auto t0 = Clock::now();
       std::optional<VectorX> qw = walk_ready;
       if (place_walk_ready)
-        qw = walk_ready_at(model, legs.legs, walk_ready, kin::frame_placement(model, d, legs.legs[0].sole_frame),
-                           kin::frame_placement(model, d, legs.legs[1].sole_frame));
+        qw = walk_ready_at(model, legs, walk_ready, kin::frame_placement(model, d, legs[0].sole_frame),
+                           kin::frame_placement(model, d, legs[1].sole_frame));
       std::optional<StandingResult> res;
       if (qw) res = planner.plan(*qw, q, StopCondition::after_seconds(2.0), rng);
       ms.push_back(ms_since(t0));
@@ -142,7 +148,7 @@ std::pair<Standing, Standing> bench_standing() {
   // and pelvis move much more than in Algorithm 2's grasps (which slide the whole robot).
   std::vector<VectorX> fixed;
   ik::StanceConstraints cf;
-  for (const auto& l : legs.legs)
+  for (const auto& l : legs)
     cf.feet.push_back({l.sole_frame, constraints::make_tsr(kin::frame_placement(model, d0, l.sole_frame),
                                                            Isometry3::Identity(), constraints::Bounds::Zero()), l.sole});
   for (int attempt = 0; attempt < 2000 && fixed.size() < 100; ++attempt) {
@@ -176,7 +182,7 @@ Footsteps bench_footsteps(const WalkingVolume& v) {
   b.add_object("crate_2", col::Box{Vector3(0.6, 0.6, 1.0)}, at(8.0, 6.5, 0.5));
   const RoomBounds room{0, 10, 0, 8};
   RoutePlanner<backends::FclBackend> planner(b, v, room);
-  const FootstepParams p;
+  const FootstepParams p = drchubo::footstep_params();
   const auto footprint_clear = [&](Foot foot, const Pose2& sole) {
     const SoleBox sb = sole_box(p, foot);
     const Pose2 c = sole_box_pose(p, foot, sole);
@@ -212,7 +218,7 @@ Footsteps bench_footsteps(const WalkingVolume& v) {
 }  // namespace
 
 int main() {
-  const WalkingVolume v = drchubo_walking_volume();
+  const WalkingVolume v = derive_walking_volume(hubo_robot());
   const Footsteps f = bench_footsteps(v);
   const auto [s, s1] = bench_standing();
   bench::figure("volume_depth", v.body.box.size.x());

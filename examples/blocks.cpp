@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
       "Paper Fig. 7: two tables, one empty and one covered in blocks. Move both blue blocks to the empty table B. "
       "blue_1 stands in a cross of red blocks 8 cm apart (centre to centre), so no hand approach reaches it until "
       "a red block has been moved.";
-  s.robot.hand = io::Side::Left;
+  s.robot.hand = io::Side::left;
   s.robot.model = "drchubo";
   s.robot.start = Pose2{0.0, 0.0, 0.0};
   s.room = {Vector2(-3.0, -2.5), Vector2(3.0, 2.5)};

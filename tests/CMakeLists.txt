@@ -18,7 +18,7 @@ set(HTAMP_TEST_SKIP_FOLDERS "" CACHE STRING "test folders not built (a ;-list, e
 file(GLOB HTAMP_TEST_FOLDERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(folder IN LISTS HTAMP_TEST_FOLDERS)
-  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder} OR folder MATCHES "^(support|data|install|consumer)$"
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${folder} OR folder MATCHES "^(support|data|install|consumer|compile_fail)$"
      OR folder IN_LIST HTAMP_TEST_SKIP_FOLDERS)
     continue()
   endif()
@@ -30,6 +30,26 @@ foreach(folder IN LISTS HTAMP_TEST_FOLDERS)
   target_link_libraries(test_${folder} PRIVATE htamp_catch_main)
   target_precompile_headers(test_${folder} PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <catch2/catch.hpp>)
   catch_discover_tests(test_${folder} TEST_PREFIX "${folder}/" PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Negative compile tests: a robot missing one requirement of walking_robot / humanoid_robot is
+# rejected by the concept (tests/compile_fail/check.cmake compiles each case with -fsyntax-only).
+set(htamp_cf_includes ${PROJECT_SOURCE_DIR}/include)
+foreach(dep Eigen3::Eigen nlohmann_json::nlohmann_json)
+  get_target_property(dirs ${dep} INTERFACE_INCLUDE_DIRECTORIES)
+  list(APPEND htamp_cf_includes ${dirs})
+endforeach()
+list(REMOVE_ITEM htamp_cf_includes /usr/include)  # a system directory as -isystem breaks include_next
+string(REPLACE ";" "|" htamp_cf_includes "${htamp_cf_includes}")
+foreach(range 0:1 2:3 4:5 6:7)  # cases of robot_concepts.cpp, two a test so that ctest -j runs them side by side
+  string(REPLACE ":" ";" ends ${range})
+  list(GET ends 0 first)
+  list(GET ends 1 last)
+  add_test(NAME compile_fail/robot_concepts_${first}_${last}
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/robot_concepts.cpp
+                   -DFIRST=${first} -DLAST=${last} "-DINCLUDES=${htamp_cf_includes}" "-DMATCH=walking_robot|humanoid_robot"
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compile_fail -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)
+  set_tests_properties(compile_fail/robot_concepts_${first}_${last} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # The command line on bad input: every file of the bad-scenario corpus exits 2 with its field named.

@@ -32,4 +32,12 @@ if(HTAMP_BUILD_TESTS)
   htamp_validate_cli_test(plan_as_scenario 2 "valid_move_pick_place.json: format"
                           ${plans}/valid_move_pick_place.json ${plans}/valid_move_pick_place.json)
   htamp_validate_cli_test(usage 2 "usage: htamp-validate" ${plans}/room.json)
+  # A robot.model that names no bundled robot: bad input for both programs, the field and name given.
+  set(unknown_robot ${PROJECT_SOURCE_DIR}/tests/data/bad/robot_name/unknown_name.json)
+  htamp_validate_cli_test(unknown_robot_name 2 "unknown_name.json: robot.model: no bundled robot is named .nao."
+                          ${unknown_robot} ${plans}/valid_move_pick_place.json)
+  add_test(NAME plan/cli_unknown_robot_name
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan> "-DARGS=${unknown_robot}" -DEXPECT=2
+                   "-DMATCH=unknown_name.json: robot.model: no bundled robot is named .nao. .bundled: .drchubo."
+                   -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
 endif()

@@ -149,8 +149,7 @@ template <class Robot>
 int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& scenario) {
   // The grasp seeds, checked here against the robot so that a bad file is bad input.
   htamp::humanoid::PlannerOptions options;
-  const std::string_view hand = robot.palm_name(scenario.robot.hand == htamp::io::Side::Left ? htamp::Side::left
-                                                                                          : htamp::Side::right);
+  const std::string_view hand = robot.palm_name(scenario.robot.hand);
   try {
     if (!args.seeds.empty()) {
       auto seeds = htamp::ik::SeedStore::load(args.seeds);

@@ -1,9 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <atomic>
+
+#include "htamp/backends/fcl/backend.hpp"
+#include "htamp/backends/primitive/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
+#include "support/drchubo.hpp"
 
 using namespace htamp;
 
@@ -17,14 +22,50 @@ TEST_CASE("blocks: plan with a fixed seed, and the validator accepts the plan", 
   // A bound, not a figure: the search ends when it is solved (about 2 s in Release); sanitizer
   // builds run 10 to 20 times slower and must not fail on the clock.
   options.time_limit = 400.0;
-  const humanoid::PlanOutcome out = humanoid::plan_scenario(sc, options);
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
   INFO("reason: " << out.plan.reason);
   REQUIRE(out.solved());
   CHECK(out.plan.stats.plan_length == out.plan.actions.size());
   CHECK(out.plan.actions.size() >= 8);  // two blue blocks moved, at least one red out of the way
   // Through the file format, as htamp-validate reads it.
   const io::Plan reread = io::parse_plan(io::write_plan(out.plan), "blocks plan");
-  const humanoid::ValidationReport report = humanoid::validate_plan(sc, reread);
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, reread);
   for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
   CHECK(report.valid());
+}
+
+// The planner is generic over the collision backend: blocks planned with the primitive backend
+// (htamp's exact tests only) and with FCL sending every pair to FCL's own narrow phase, each plan
+// accepted by the validator in FCL (FclOnly). The counter proves FCL did the planner's tests.
+TEST_CASE("blocks: planned in the primitive backend and in FCL's own narrow phase, both valid",
+          "[humanoid][plan][backends]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  const drchubo::Robot& robot = test::drchubo_robot();
+  humanoid::PlannerOptions options;
+  options.seed = 1;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  std::atomic<std::uint64_t> validator_calls{0};
+  const backends::FclBackend validator({backends::FclPairPolicy::FclOnly, &validator_calls});
+
+  const humanoid::PlanOutcome primitive = humanoid::plan_scenario<backends::PrimitiveBackend>(robot, sc, options);
+  REQUIRE(primitive.solved());
+  const humanoid::ValidationReport rp = humanoid::validate_plan<backends::FclBackend>(robot, sc, primitive.plan, {}, validator);
+  for (const auto& v : rp.violations) UNSCOPED_INFO(v.describe());
+  CHECK(rp.valid());
+  CHECK(validator_calls.load() > 1000);  // the validator's pairs went through FCL
+
+  std::atomic<std::uint64_t> planner_calls{0};
+  const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly, &planner_calls});
+  const humanoid::PlanOutcome fcl = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options, fcl_only);
+  REQUIRE(fcl.solved());
+  CHECK(planner_calls.load() > 10000);  // every route, standing and IK collision test reached FCL
+  const humanoid::ValidationReport rf = humanoid::validate_plan<backends::FclBackend>(robot, sc, fcl.plan, {}, validator);
+  for (const auto& v : rf.violations) UNSCOPED_INFO(v.describe());
+  CHECK(rf.valid());
+
+  // The default policy sends box pairs to htamp's exact tests: FCL is not called for them.
+  std::atomic<std::uint64_t> fastest_calls{0};
+  const backends::FclBackend fastest({backends::FclPairPolicy::Fastest, &fastest_calls});
+  REQUIRE(humanoid::plan_scenario<backends::FclBackend>(robot, sc, options, fastest).solved());
+  CHECK(fastest_calls.load() == 0);
 }

@@ -7,9 +7,11 @@
 #include <chrono>
 #include <thread>
 
+#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
+#include "support/drchubo.hpp"
 
 using namespace htamp;
 
@@ -32,14 +34,10 @@ constexpr double overrun = 1.1, cancel_latency = 0.2;
 #endif
 
 // The robot model and its seeds load once per process, outside any one call's budget.
-void warm_up() {
-  static const bool done = [] {
-    humanoid::PlannerOptions o;
-    o.time_limit = 0.01;
-    (void)humanoid::plan_scenario(example_scenario("blocks"), o);
-    return true;
-  }();
-  (void)done;
+void warm_up() { (void)test::drchubo_robot(); }
+
+humanoid::PlanOutcome run_planner(const io::Scenario& sc, const humanoid::PlannerOptions& o) {
+  return humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, o);
 }
 
 // The plan file without its two wall-clock figures (the only bytes that may differ run to run).
@@ -59,7 +57,7 @@ TEST_CASE("the time limit is honoured within 10 %", "[humanoid][stopping]") {
     o.strategy = strategy;
     o.time_limit = 1.0;  // puzzle needs several seconds: the limit is what stops it
     const auto t0 = std::chrono::steady_clock::now();
-    const humanoid::PlanOutcome out = humanoid::plan_scenario(sc, o);
+    const humanoid::PlanOutcome out = run_planner(sc, o);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     INFO("elapsed " << elapsed << " s, reason " << out.plan.reason);
     CHECK_FALSE(out.solved());
@@ -80,7 +78,7 @@ TEST_CASE("a cancel flag set from another thread stops the planner", "[humanoid]
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     cancel = true;
   });
-  const humanoid::PlanOutcome out = humanoid::plan_scenario(sc, o);
+  const humanoid::PlanOutcome out = run_planner(sc, o);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   canceller.join();
   INFO("elapsed " << elapsed << " s, reason " << out.plan.reason);
@@ -100,12 +98,12 @@ TEST_CASE("the same scenario, strategy and seed give the same plan", "[humanoid]
     o.strategy = strategy;
     o.seed = 4;
     o.time_limit = 400.0;  // a bound for sanitizer builds; Release solves in seconds
-    const humanoid::PlanOutcome first = humanoid::plan_scenario(sc, o);
-    const humanoid::PlanOutcome second = humanoid::plan_scenario(sc, o);
+    const humanoid::PlanOutcome first = run_planner(sc, o);
+    const humanoid::PlanOutcome second = run_planner(sc, o);
     REQUIRE(first.solved());
     CHECK(without_timing(first.plan) == without_timing(second.plan));
     o.seed = 5;  // and the seed matters
-    const humanoid::PlanOutcome other = humanoid::plan_scenario(sc, o);
+    const humanoid::PlanOutcome other = run_planner(sc, o);
     CHECK(without_timing(other.plan) != without_timing(first.plan));
   }
 }
@@ -121,7 +119,7 @@ TEST_CASE("unsolvable scenarios end not solved, with their reason, within the li
     humanoid::PlannerOptions o;
     o.time_limit = 3.0;
     const auto t0 = std::chrono::steady_clock::now();
-    const humanoid::PlanOutcome out = humanoid::plan_scenario(unsolvable_scenario(c.scenario), o);
+    const humanoid::PlanOutcome out = run_planner(unsolvable_scenario(c.scenario), o);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     INFO(c.scenario << ": elapsed " << elapsed << " s, reason \"" << out.plan.reason << "\"");
     CHECK_FALSE(out.solved());

@@ -51,7 +51,7 @@ Plan puzzle_plan() {
   p.actions.push_back(MoveAction{start, at_button, {start, at_button}});
   p.actions.push_back(PressDownAction{"switch", at_button, tiny_trajectory(0, 0.1)});
   p.actions.push_back(MoveAction{at_button, at_far, {at_button, {0.6, -0.2, 0}, {1.2, 0, 0}, at_far}});
-  p.actions.push_back(PickAction{"green_1", Side::Left, at_far, {2.85, 0.15, 0.86, 1, 0, 0, 0},
+  p.actions.push_back(PickAction{"green_1", Side::left, at_far, {2.85, 0.15, 0.86, 1, 0, 0, 0},
                                  {0, 0, 0, 1, 0, 0, 0}, tiny_trajectory(2.3, 0.2), tiny_trajectory(2.3, 0.3)});
   p.actions.push_back(MoveHoldingAction{"green_1", at_far, at_middle, {at_far, {1.2, 0, pi}, {0.3, 0.4, h}, at_middle}});
   p.actions.push_back(PlaceAction{"green_1", "middle", at_middle, {0.0, 1.45, 0.86, 0.0},
@@ -59,10 +59,10 @@ Plan puzzle_plan() {
   p.actions.push_back(MoveAction{at_middle, at_button, {at_middle, {0.4, 0.2, 0}, at_button}});
   p.actions.push_back(PressReleaseAction{"switch", at_button, tiny_trajectory(0, 0.6)});
   p.actions.push_back(MoveAction{at_button, start, {at_button, start}});
-  p.footsteps = {{0, Side::Left, {0.0, 0.1, 0}}, {0, Side::Right, {0.0, -0.1, -0.8}},
-                 {2, Side::Left, {0.6, -0.1, 0}}, {2, Side::Right, {1.2, -0.1, 0}},
-                 {4, Side::Left, {1.2, 0.1, pi}}, {6, Side::Right, {0.4, 0.1, 0}},
-                 {8, Side::Left, {0.1, 0.0, 0}}};
+  p.footsteps = {{0, Side::left, {0.0, 0.1, 0}}, {0, Side::right, {0.0, -0.1, -0.8}},
+                 {2, Side::left, {0.6, -0.1, 0}}, {2, Side::right, {1.2, -0.1, 0}},
+                 {4, Side::left, {1.2, 0.1, pi}}, {6, Side::right, {0.4, 0.1, 0}},
+                 {8, Side::left, {0.1, 0.0, 0}}};
   p.final_state.robot = start;
   p.final_state.objects = {{"green_1", {"middle", {0.0, 1.45, 0.86, 0.0}}},
                            {"green_2", {"far", {2.85, -0.15, 0.86, 0.0}}}};

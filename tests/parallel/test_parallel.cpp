@@ -20,6 +20,7 @@
 #include "htamp/task/task.hpp"
 #include "htamp/walking/route_planner.hpp"
 #include "htamp/walking/walking_volume.hpp"
+#include "support/drchubo.hpp"
 #include "task/toy_domains.hpp"
 
 using namespace htamp;
@@ -157,7 +158,7 @@ TEST_CASE("HBF in 4 threads, each on its own toy domain, plans what it plans alo
 
 TEST_CASE("route planners with the FCL backend in 3 threads plan the same routes as alone", "[parallel][walking]") {
   const std::uint64_t seed = 7;
-  const walking::WalkingVolume volume = walking::drchubo_walking_volume();
+  const walking::WalkingVolume volume = walking::derive_walking_volume(drchubo::Robot{});
   backends::FclBackend shared;
   furnish(shared);
   const Routes alone = plan_routes(shared, volume, seed);
@@ -173,7 +174,7 @@ TEST_CASE("route planners with the FCL backend in 3 threads plan the same routes
     const auto par = run_in_threads<Routes>(
         3,
         [&](int) {
-          const walking::WalkingVolume v = walking::drchubo_walking_volume();
+          const walking::WalkingVolume v = walking::derive_walking_volume(drchubo::Robot{});
           backends::FclBackend b;
           furnish(b);
           return plan_routes(b, v, seed);
@@ -210,7 +211,9 @@ TEST_CASE("the humanoid planner in 2 threads on copies of the blocks scenario", 
         humanoid::PlannerOptions options;
         options.seed = 1;
         options.time_limit = 120.0;
-        const humanoid::PlanOutcome out = humanoid::plan_scenario(mine, options);
+        // One const robot shared by both planners (its documented guarantee).
+        const humanoid::PlanOutcome out =
+            humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), mine, options);
         return Outcome{out.solved(), out.plan.reason};
       },
       errors);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
@@ -16,6 +17,7 @@
 #include "htamp/robots/drchubo/limb_chain.hpp"
 #include "htamp/robots/drchubo/model.hpp"
 #include "htamp/walking/footsteps.hpp"
+#include "support/drchubo.hpp"
 
 namespace validate_test {
 
@@ -31,7 +33,8 @@ inline io::Scenario room_scenario() {
   io::Scenario s;
   s.name = "room";
   s.description = "validator tests: one block, two tables, a wall, a field";
-  s.robot.hand = io::Side::Left;
+  s.robot.model = "drchubo";
+  s.robot.hand = io::Side::left;
   s.robot.start = {0, 0, 0};
   s.room.min = Vector2(-1.5, -1.5);
   s.room.max = Vector2(1.5, 1.5);
@@ -109,7 +112,9 @@ inline const Robot& robot() {
 inline humanoid::ValidationReport validate_bench(const io::Scenario& s, const io::Plan& p,
                                                  humanoid::ValidateOptions o = {}) {
   o.start_posture = drchubo::walk_ready(robot().model);
-  return humanoid::validate_plan(s, p, o);
+  // As htamp-validate checks: the bundled robot, every pair through FCL's narrow phase.
+  return humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), s, p, o,
+                                                       backends::FclBackend({backends::FclPairPolicy::FclOnly}));
 }
 
 inline io::Plan empty_plan(const io::Scenario& s) {
@@ -134,10 +139,10 @@ inline io::Plan empty_plan(const io::Scenario& s) {
 /// Appends a move along `route` with the footsteps walking::plan_footsteps makes for it.
 inline void add_move(io::Plan& p, const std::vector<Pose2>& route) {
   p.actions.push_back(io::MoveAction{route.front(), route.back(), route});
-  const auto steps = walking::plan_footsteps(route, walking::FootstepParams{}, [](walking::Foot, const Pose2&) { return true; });
+  const auto steps = walking::plan_footsteps(route, drchubo::footstep_params(), [](walking::Foot, const Pose2&) { return true; });
   HTAMP_CHECK(steps.ok(), "fixture: footsteps: " + steps.failure);
   for (const walking::Footstep& f : steps.steps)
-    p.footsteps.push_back({p.actions.size() - 1, f.foot == walking::Foot::Left ? io::Side::Left : io::Side::Right, f.pose});
+    p.footsteps.push_back({p.actions.size() - 1, f.foot, f.pose});
   p.final_state.robot = route.back();
 }
 
@@ -196,7 +201,7 @@ inline io::Plan pick_place_plan(const io::Scenario& s, double place_dy = 0.08) {
 
   io::PickAction pick;
   pick.object = "block";
-  pick.hand = io::Side::Left;
+  pick.hand = io::Side::left;
   pick.stance = s.robot.start;
   pick.approach = reach(palm1, q1);
   pick.depart = reversed(pick.approach);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/walking/footsteps.hpp"
 
 using namespace htamp;
@@ -12,8 +13,8 @@ void require_valid_walk(const FootstepParams& p, const std::vector<Pose2>& route
   INFO(r.failure);
   REQUIRE(r.ok());
   REQUIRE(r.steps.size() >= 2);
-  const Footstep start_stance{r.steps[0].foot == Foot::Left ? Foot::Right : Foot::Left,
-                              foot_pose(p, r.steps[0].foot == Foot::Left ? Foot::Right : Foot::Left,
+  const Footstep start_stance{r.steps[0].foot == Foot::left ? Foot::right : Foot::left,
+                              foot_pose(p, r.steps[0].foot == Foot::left ? Foot::right : Foot::left,
                                         route.front())};
   CHECK(check_step(p, start_stance, r.steps[0]).empty());
   for (std::size_t i = 1; i < r.steps.size(); ++i) {
@@ -33,8 +34,8 @@ const auto always_clear = [](Foot, const Pose2&) { return true; };
 }  // namespace
 
 TEST_CASE("footsteps walk a straight route with alternating feet", "[walking][footsteps]") {
-  FootstepParams p;
-  p.max_forward = 0.25;  // explicit: the count below does not follow the default step length
+  FootstepParams p = drchubo::footstep_params();
+  p.max_forward = 0.25;  // explicit: the count below does not follow the DRC-HUBO's step length
   const std::vector<Pose2> route{{0, 0, 0}, {2.0, 0, 0}};
   const auto r = plan_footsteps(route, p, always_clear);
   require_valid_walk(p, route, r);
@@ -42,12 +43,12 @@ TEST_CASE("footsteps walk a straight route with alternating feet", "[walking][fo
 }
 
 TEST_CASE("footsteps sidestep, turn and walk backwards within limits", "[walking][footsteps]") {
-  FootstepParams p;
+  FootstepParams p = drchubo::footstep_params();
   SECTION("sidestep left leads with the left foot") {
     const std::vector<Pose2> route{{0, 0, 0}, {0, 0.55, 0}};
     const auto r = plan_footsteps(route, p, always_clear);
     require_valid_walk(p, route, r);
-    CHECK(r.steps.front().foot == Foot::Left);
+    CHECK(r.steps.front().foot == Foot::left);
   }
   SECTION("a polyline with turns across +-pi") {
     const std::vector<Pose2> route{{0, 0, 3.0}, {-1.0, 0.3, -3.0}, {-1.5, 1.5, 1.2}, {-1.4, 1.0, 1.2}};
@@ -56,7 +57,7 @@ TEST_CASE("footsteps sidestep, turn and walk backwards within limits", "[walking
 }
 
 TEST_CASE("a footprint that is not clear fails with its step named", "[walking][footsteps]") {
-  FootstepParams p;
+  FootstepParams p = drchubo::footstep_params();
   const std::vector<Pose2> route{{0, 0, 0}, {2.0, 0, 0}};
   const auto r = plan_footsteps(route, p, [](Foot, const Pose2& s) { return s.x < 1.0; });
   CHECK_FALSE(r.ok());
@@ -64,12 +65,12 @@ TEST_CASE("a footprint that is not clear fails with its step named", "[walking][
 }
 
 TEST_CASE("the step check rejects crossed, overlapping and overlong steps", "[walking][footsteps]") {
-  FootstepParams p;
-  const Footstep right{Foot::Right, {0, 0, 0}};
-  CHECK(check_step(p, right, {Foot::Left, {0.1, 0.177, 0}}).empty());
-  CHECK_FALSE(check_step(p, right, {Foot::Left, {0.1, -0.177, 0}}).empty());  // crossed
-  CHECK_FALSE(check_step(p, right, {Foot::Left, {0.0, 0.10, 0}}).empty());    // too close
-  CHECK_FALSE(check_step(p, right, {Foot::Left, {0.8, 0.177, 0}}).empty());   // too long
-  CHECK_FALSE(check_step(p, right, {Foot::Right, {0.1, 0.177, 0}}).empty());  // same foot
-  CHECK_FALSE(check_step(p, right, {Foot::Left, {0.0, 0.177, 1.0}}).empty()); // over-turned
+  FootstepParams p = drchubo::footstep_params();
+  const Footstep right{Foot::right, {0, 0, 0}};
+  CHECK(check_step(p, right, {Foot::left, {0.1, 0.177, 0}}).empty());
+  CHECK_FALSE(check_step(p, right, {Foot::left, {0.1, -0.177, 0}}).empty());  // crossed
+  CHECK_FALSE(check_step(p, right, {Foot::left, {0.0, 0.10, 0}}).empty());    // too close
+  CHECK_FALSE(check_step(p, right, {Foot::left, {0.8, 0.177, 0}}).empty());   // too long
+  CHECK_FALSE(check_step(p, right, {Foot::right, {0.1, 0.177, 0}}).empty());  // same foot
+  CHECK_FALSE(check_step(p, right, {Foot::left, {0.0, 0.177, 1.0}}).empty()); // over-turned
 }

@@ -8,6 +8,7 @@
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/planning/path.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/walking/footsteps.hpp"
 #include "htamp/walking/route_planner.hpp"
 
@@ -22,7 +23,11 @@ namespace {
 Isometry3 at(double x, double y, double z, double yaw = 0) { return Pose2{x, y, yaw}.to_isometry(z); }
 
 const WalkingVolume& drchubo_volume() {
-  static const WalkingVolume v = drchubo_walking_volume();
+  // In the bench stance (forearms forward: 0.61 m deep), which the figures below were set for.
+  static const WalkingVolume v = [] {
+    const drchubo::Robot r;
+    return derive_walking_volume(r.model, drchubo::walk_ready(r.model), r.geometry, walking_volume_source(r));
+  }();
   return v;
 }
 
@@ -232,7 +237,7 @@ TEST_CASE("footsteps along a planned route stay clear and within the limits", "[
   std::vector<Pose2> route;
   const Pose2 from{1.0, 2.5, 0.0}, to{7.0, 2.0, 1.5};
   REQUIRE(planner.plan(from, to, StopCondition::after_iterations(20000), rng, route).solved());
-  const FootstepParams p;
+  const FootstepParams p = drchubo::footstep_params();
   const auto footprint_clear = [&](Foot foot, const Pose2& sole) {
     const SoleBox sb = sole_box(p, foot);
     const Pose2 c = sole_box_pose(p, foot, sole);
@@ -241,7 +246,7 @@ TEST_CASE("footsteps along a planned route stay clear and within the limits", "[
   const FootstepResult steps = plan_footsteps(route, p, footprint_clear);
   INFO(steps.failure);
   REQUIRE(steps.ok());
-  Footstep prev{steps.steps[0].foot == Foot::Left ? Foot::Right : Foot::Left, {}};
+  Footstep prev{steps.steps[0].foot == Foot::left ? Foot::right : Foot::left, {}};
   prev.pose = foot_pose(p, prev.foot, from);
   for (const Footstep& s : steps.steps) {
     CHECK(check_step(p, prev, s).empty());

@@ -76,16 +76,24 @@ void add_table(B& b) {
   b.add_object("table", col::Box{Vector3(0.8, 1.2, 0.72)}, at(0.85, 0.0, 0.36));
 }
 
+// The bench stance standing with its walking base at `base` (the DRC-HUBO's stance width).
+std::optional<VectorX> bench_stance_at(const Pose2& base) {
+  const auto& r = robot();
+  const FootstepParams fp = drchubo::footstep_params();
+  return walk_ready_at(r.model, r.legs, r.walk_ready, foot_pose(fp, Foot::left, base).to_isometry(),
+                       foot_pose(fp, Foot::right, base).to_isometry());
+}
+
 }  // namespace
 
 TEST_CASE("walk_ready_at puts the soles exactly at the given poses, balanced", "[walking][standing]") {
   const auto& r = robot();
   for (const Pose2 base : {Pose2{0, 0, 0}, Pose2{1.2, -0.7, 2.0}, Pose2{-3.0, 4.0, -3.1}}) {
-    const auto q = walk_ready_at(r.model, base);
+    const auto q = bench_stance_at(base);
     REQUIRE(q);
-    const FootstepParams fp;
-    const Isometry3 L = foot_pose(fp, Foot::Left, base).to_isometry();
-    const Isometry3 R = foot_pose(fp, Foot::Right, base).to_isometry();
+    const FootstepParams fp = drchubo::footstep_params();
+    const Isometry3 L = foot_pose(fp, Foot::left, base).to_isometry();
+    const Isometry3 R = foot_pose(fp, Foot::right, base).to_isometry();
     CHECK(pose_distance(r.frame_at(*q, r.l_sole), L).position < 1e-9);
     CHECK(pose_distance(r.frame_at(*q, r.l_sole), L).angle < 1e-9);
     CHECK(pose_distance(r.frame_at(*q, r.r_sole), R).position < 1e-9);
@@ -101,7 +109,7 @@ TEST_CASE("walk_ready_at puts the soles exactly at the given poses, balanced", "
     CHECK((q->tail(r.model.nq() - 7) - r.walk_ready.tail(r.model.nq() - 7)).cwiseAbs().maxCoeff() < 0.05);
   }
   // Soles too far apart for the legs: refused.
-  CHECK_FALSE(walk_ready_at(r.model, at(0, 0.6, 0), at(0, -0.6, 0)));
+  CHECK_FALSE(walk_ready_at(r.model, r.legs, r.walk_ready, at(0, 0.6, 0), at(0, -0.6, 0)));
 }
 
 TEMPLATE_TEST_CASE("standing trajectories to a grasp and back keep the feet, balance and limits",
@@ -119,7 +127,7 @@ TEMPLATE_TEST_CASE("standing trajectories to a grasp and back keep the feet, bal
   checker.set_robot_geometry(r.geometry);
   add_table(checker);
 
-  StandingPlanner<drchubo::LegIk, TestType> planner(r.model, r.legs.legs, b);
+  StandingPlanner<drchubo::LegIk, TestType> planner(r.model, r.legs, b);
   Rng rng(1);
   // Palm offsets from walk-ready; Algorithm 1 gives the grasp configuration; those in collision
   // (the coarse hand boxes against the torso) are skipped, and at least three must remain.
@@ -147,13 +155,13 @@ TEST_CASE("standing planner refuses bad ends and falls back to the constrained R
   backends::FclBackend b;
   b.set_robot_geometry(r.geometry);
   add_table(b);
-  StandingPlanner<drchubo::LegIk, backends::FclBackend> planner(r.model, r.legs.legs, b);
+  StandingPlanner<drchubo::LegIk, backends::FclBackend> planner(r.model, r.legs, b);
   Rng rng(2);
   const auto q_grasp = grasp_config(Vector3(0.12, -0.05, 0.08));
   REQUIRE(q_grasp);
 
   SECTION("a goal on other soles") {
-    const auto moved = walk_ready_at(r.model, Pose2{0.3, 0, 0});
+    const auto moved = bench_stance_at(Pose2{0.3, 0, 0});
     REQUIRE(moved);
     CHECK(planner.plan(r.walk_ready, *moved, StopCondition::after_seconds(5), rng).status == StandingStatus::SolesDiffer);
   }
@@ -171,7 +179,7 @@ TEST_CASE("standing planner refuses bad ends and falls back to the constrained R
   SECTION("the constrained RRT-connect alone gives a valid trajectory") {
     StandingParams rrt_only;
     rrt_only.try_straight = false;
-    StandingPlanner<drchubo::LegIk, backends::FclBackend> rrt(r.model, r.legs.legs, b, rrt_only);
+    StandingPlanner<drchubo::LegIk, backends::FclBackend> rrt(r.model, r.legs, b, rrt_only);
     const auto res = rrt.plan(r.walk_ready, *q_grasp, StopCondition::after_seconds(60), rng);
     CHECK(res.used_rrt);
     backends::FclBackend checker;

@@ -3,6 +3,7 @@
 
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/collision/robot_geometry.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/walking/walking_volume.hpp"
 
 using namespace htamp;
@@ -12,9 +13,10 @@ TEST_CASE("the walking volume covers the walk-ready body and the gait's reach", 
   const kin::Model model = drchubo::load_model();
   const collision::RobotGeometry g = collision::load_robot_geometry(drchubo::urdf_path(), model);
   const VectorX q = drchubo::walk_ready(model);
-  // Step length 0.15 m (FootstepParams' default): no fore-aft sway is needed, the depth is the
-  // walk-ready hands and back plus the margin. docs/walking.md states the figures.
-  WalkingVolumeParams p;
+  // Step length 0.15 m (the DRC-HUBO's): no fore-aft sway is needed, the depth is the walk-ready
+  // hands and back plus the margin. docs/walking.md states the figures.
+  WalkingVolumeSource p{model.frame_id(drchubo::left_sole_frame), model.frame_id(drchubo::right_sole_frame),
+                        model.frame_id(drchubo::pelvis_frame), drchubo::footstep_params()};
   p.steps.max_forward = 0.15;
   const WalkingVolume v = derive_walking_volume(model, q, g, p);
   const Vector3 size = v.body.box.size;
@@ -48,7 +50,7 @@ TEST_CASE("the walking volume covers the walk-ready body and the gait's reach", 
   CHECK((d.swept_legs.lo.array() <= d.walk_ready_legs.lo.array()).all());
   CHECK((d.swept_legs.hi.array() >= d.walk_ready_legs.hi.array()).all());
   // Longer steps (0.25 m) need fore-aft sway and a deeper volume: it follows the step limits.
-  WalkingVolumeParams longer;
+  WalkingVolumeSource longer = p;
   longer.steps.max_forward = 0.25;
   const WalkingVolume vl = derive_walking_volume(model, q, g, longer);
   CHECK(vl.body.box.size.x() == Approx(0.754).margin(0.01));
@@ -57,7 +59,7 @@ TEST_CASE("the walking volume covers the walk-ready body and the gait's reach", 
 }
 
 TEST_CASE("holding adds the held object's box", "[walking][volume]") {
-  const WalkingVolume v = drchubo_walking_volume();
+  const WalkingVolume v = derive_walking_volume(drchubo::Robot{});
   CHECK_FALSE(v.held);
   Isometry3 base_T_obj = Isometry3::Identity();
   base_T_obj.translation() = Vector3(0.55, 0.0, 0.9);

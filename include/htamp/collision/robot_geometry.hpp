@@ -6,7 +6,7 @@
 // covers URDF-adjacent links, also across fixed joints, which kin merges into one body).
 // Pairs that overlap in a reference configuration are NOT allowed by default: that would hide
 // real collisions of those pairs everywhere else. Call allow_pairs_colliding_at() with a pose the
-// robot is known to be free in (the DRC-HUBO model's boxes touch at some joint housings) when the
+// robot is known to be free in (coarse link boxes may touch at joint housings) when the
 // geometry is too coarse for that pose; docs/collision.md says more.
 
 #include <urdf_parser/urdf_parser.h>

@@ -125,7 +125,7 @@ class HumanoidGeometry {
         world_(sc_, robot.geometry, prototype),
         footsteps_(robot.footstep_params()),
         link_reach_(link_reach(robot.geometry)) {
-    hand_side_ = sc_.robot.hand == io::Side::Left ? Side::left : Side::right;
+    hand_side_ = sc_.robot.hand;
     palm_ = robot_->palm(hand_side_);
     // The links of the hand body and of its parent (the wrist), which touch the object they
     // grasp or release (the validator's set).

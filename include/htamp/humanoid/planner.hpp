@@ -211,7 +211,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
                                                });
     if (!steps.ok()) return fail("infeasible: footsteps of action " + std::to_string(i) + ": " + steps.failure);
     for (const auto& s : steps.steps)
-      plan.footsteps.push_back({i, s.foot == walking::Foot::Left ? io::Side::Left : io::Side::Right, s.pose});
+      plan.footsteps.push_back({i, s.foot, s.pose});
   }
   plan.stats.footstep_time_s = seconds_since(tf);
 

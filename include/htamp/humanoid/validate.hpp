@@ -317,7 +317,7 @@ class PlanChecker {
     data_ = kin::Data(model_);
     l_sole_ = humanoid_.sole_frame(Side::left);
     r_sole_ = humanoid_.sole_frame(Side::right);
-    palm_ = humanoid_.palm(s_.robot.hand == io::Side::Left ? Side::left : Side::right);
+    palm_ = humanoid_.palm(s_.robot.hand);
     // The held object may touch the hand's body (palm, fingers) and the wrist body it hangs from.
     const kin::JointId hand_body = model_.frame(palm_).parent;
     for (Index f = 0; f < model_.nframes(); ++f) {
@@ -694,7 +694,7 @@ class PlanChecker {
     for (std::size_t k = 0; k < p_.footsteps.size(); ++k)
       if (p_.footsteps[k].action == *action_) idx.push_back(k);
     const walking::FootstepParams& fp = steps_;
-    Pose2 feet[2] = {walking::foot_pose(fp, Foot::Left, from), walking::foot_pose(fp, Foot::Right, from)};
+    Pose2 feet[2] = {walking::foot_pose(fp, Foot::left, from), walking::foot_pose(fp, Foot::right, from)};
     const bool walks = planar_distance(from, to) > o_.squared_up || yaw_distance(from, to) > o_.squared_up;
     if (idx.empty()) {
       if (walks) add(Check::footstep_sequence, "footsteps", "the move walks " + fmt(planar_distance(from, to)) + " m but has no footsteps");
@@ -707,10 +707,10 @@ class PlanChecker {
       ++r_.footsteps;
       const io::Footstep& f = p_.footsteps[k];
       const std::string where = "footsteps[" + std::to_string(k) + "]";
-      const Foot foot = f.foot == io::Side::Left ? Foot::Left : Foot::Right;
-      const Foot other = foot == Foot::Left ? Foot::Right : Foot::Left;
+      const Foot foot = f.foot;
+      const Foot other = foot == Foot::left ? Foot::right : Foot::left;
       if (last && *last == foot) add(Check::footstep_sequence, where, std::string("feet do not alternate (two ") + walking::foot_name(foot) + " steps)");
-      const walking::Footstep stance{other, feet[other == Foot::Left ? 0 : 1]};
+      const walking::Footstep stance{other, feet[other == Foot::left ? 0 : 1]};
       const walking::Footstep swing{foot, f.pose};
       if (std::string why = walking::check_step(fp, stance, swing); !why.empty() && why != "feet do not alternate")
         add(Check::footstep_step, where, why + " (" + walking::foot_name(foot) + " at " + pose_text(f.pose) + ", other foot at " + pose_text(stance.pose) + ")");
@@ -725,11 +725,11 @@ class PlanChecker {
       for (const auto& b : s_.force_fields)
         if (fields_[b.name] && io::overlaps(sole, io::footprint(b), 1e-9)) hit += " force field " + b.name;
       if (!hit.empty()) add(Check::footstep_collision, where, "sole rectangle at " + pose_text(f.pose) + " overlaps" + hit);
-      feet[foot == Foot::Left ? 0 : 1] = f.pose;
+      feet[foot == Foot::left ? 0 : 1] = f.pose;
       last = foot;
     }
     for (int side = 0; side < 2; ++side) {
-      const Pose2 want = walking::foot_pose(fp, side == 0 ? Foot::Left : Foot::Right, to);
+      const Pose2 want = walking::foot_pose(fp, side == 0 ? Foot::left : Foot::right, to);
       const double d = std::max(planar_distance(feet[side], want), yaw_distance(feet[side], want));
       if (d > o_.squared_up)
         add(Check::footstep_squared_up, "footsteps", std::string(side == 0 ? "left" : "right") + " foot ends at " + pose_text(feet[side]) +

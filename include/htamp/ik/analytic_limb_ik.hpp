@@ -52,7 +52,7 @@ struct LimbSolutions {
 ///
 /// Semantic requirements:
 ///   1. Exact: every configuration `solve` returns reproduces `base_T_tip` by the limb's forward
-///      kinematics to round-off (documented per model; DRC-HUBO: <= 1e-9 m and <= 1e-9 rad).
+///      kinematics to round-off (documented per model in robots/<name>/).
 ///   2. Within limits: every returned joint value lies inside its joint's [lower, upper].
 ///   3. All branches: every in-limit solution (at the given parameter value, when
 ///      num_parameters == 1) is returned, each once (duplicates closer than round-off merged),

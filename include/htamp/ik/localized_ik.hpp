@@ -52,7 +52,7 @@ void move_root(const M& model, typename M::Data& data, Eigen::Ref<VectorX> q, co
 
 /// Algorithm 2 (FindGraspingConfiguration) from one seed. `c.hand` (the grasp) must be set; the
 /// feet of `c` should leave x, y and yaw free (the root is moved). `root_frame`: the frame of the
-/// floating base (its pose is q's base pose; DRC-HUBO: Body_TSY). Returns a configuration only when
+/// floating base (its pose is q's base pose; e.g. the pelvis link). Returns a configuration only when
 /// it passes check_stance_constraints(model, c, q, in_self_collision).
 template <floating_base_model M, analytic_limb_ik Leg, analytic_limb_ik Arm>
 std::optional<VectorX> find_grasping_configuration(const M& model, const HumanoidLimbs<Leg, Arm>& limbs,

@@ -33,7 +33,7 @@ struct LimbBinding {
   Index tip_frame = 0;
 };
 
-/// The robot's legs and arms (e.g. DRC-HUBO: two LegIk, two ArmIk). Feet and hands of a problem are
+/// The robot's legs and arms (e.g. two closed-form leg solvers and two arm solvers). Feet and hands of a problem are
 /// matched to limbs by their tip frame.
 template <analytic_limb_ik Leg, analytic_limb_ik Arm>
 struct HumanoidLimbs {

@@ -53,7 +53,7 @@ struct MoveHoldingAction {
 };
 struct PickAction {
   std::string object;
-  Side hand = Side::Left;
+  Side hand = Side::left;
   Pose2 stance;
   PoseArray hand_pose{0, 0, 0, 1, 0, 0, 0};  ///< world pose of the hand frame at the grasp
   PoseArray grasp{0, 0, 0, 1, 0, 0, 0};      ///< object pose in the hand frame
@@ -124,7 +124,7 @@ struct WalkingGeometry {
 
 struct Footstep {
   std::size_t action = 0;  ///< index of the move it belongs to
-  Side foot = Side::Left;
+  Side foot = Side::left;
   Pose2 pose;  ///< sole frame on the floor
   friend bool operator==(const Footstep&, const Footstep&) = default;
 };
@@ -446,7 +446,7 @@ inline Plan parse_plan(std::string_view json_text, const std::string& source_nam
           rd.check_keys(a, ap, {"type", "object", "hand", "stance", "hand_pose", "grasp", "approach", "depart"});
           PickAction x;
           x.object = rd.name(req("object"), sub("object"));
-          x.hand = rd.choice(req("hand"), sub("hand"), {"left", "right"}) == 0 ? Side::Left : Side::Right;
+          x.hand = rd.choice(req("hand"), sub("hand"), {"left", "right"}) == 0 ? Side::left : Side::right;
           x.stance = detail::read_plan_pose2(rd, req("stance"), sub("stance"));
           x.hand_pose = detail::read_pose7(rd, req("hand_pose"), sub("hand_pose"));
           x.grasp = detail::read_pose7(rd, req("grasp"), sub("grasp"));
@@ -491,7 +491,7 @@ inline Plan parse_plan(std::string_view json_text, const std::string& source_nam
       if (ai >= p.actions.size() || !is_move(p.actions[ai]))
         rd.fail(fp + ".action", "expected the index of a move or move_holding action, got " + std::to_string(ai));
       s.action = static_cast<std::size_t>(ai);
-      s.foot = rd.choice(rd.require(f, fp, "foot"), fp + ".foot", {"left", "right"}) == 0 ? Side::Left : Side::Right;
+      s.foot = rd.choice(rd.require(f, fp, "foot"), fp + ".foot", {"left", "right"}) == 0 ? Side::left : Side::right;
       s.pose = detail::read_plan_pose2(rd, rd.require(f, fp, "pose"), fp + ".pose");
       p.footsteps.push_back(s);
     }

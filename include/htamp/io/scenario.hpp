@@ -28,10 +28,10 @@ namespace htamp::io {
 
 inline constexpr std::string_view scenario_format = "htamp-scenario/1";
 
-enum class Side { Left, Right };
+using htamp::Side;  // the one left/right enum (core/types.hpp)
 enum class ButtonState { Inactive, Active };
 
-inline std::string_view to_string(Side s) noexcept { return s == Side::Left ? "left" : "right"; }
+inline std::string_view to_string(Side s) noexcept { return s == Side::left ? "left" : "right"; }
 inline std::string_view to_string(ButtonState b) noexcept {
   return b == ButtonState::Active ? "active" : "inactive";
 }
@@ -42,7 +42,7 @@ struct RobotSpec {
   /// '.'), relative to the scenario file.
   std::string model;
   std::string model_path;  ///< a path resolved against the scenario's folder; "" for a name
-  Side hand = Side::Left;         ///< the manipulating hand
+  Side hand = Side::left;         ///< the manipulating hand
   Pose2 start;                    ///< base frame on the floor, walk-ready
 };
 
@@ -463,8 +463,8 @@ inline Scenario parse_scenario(std::string_view json_text, const std::string& so
       s.robot.model_path = (base / s.robot.model).lexically_normal().string();
     }
     s.robot.hand = rd.choice(rd.require(j, "robot", "hand"), "robot.hand", {"left", "right"}) == 0
-                       ? Side::Left
-                       : Side::Right;
+                       ? Side::left
+                       : Side::right;
     s.robot.start = detail::read_pose2(rd, rd.require(j, "robot", "start"), "robot.start");
   }
   {  // room

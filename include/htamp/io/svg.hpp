@@ -230,7 +230,7 @@ inline std::string render_svg(const Scenario& sc, const Plan& plan, const SvgOpt
                "\" stroke-width=\"2.5\"" + (holding ? " stroke-dasharray=\"8,4\"" : "") + "/>\n";
         for (const Footstep& fs : plan.footsteps) {
           if (fs.action != ai) continue;
-          const bool left = fs.foot == Side::Left;
+          const bool left = fs.foot == Side::left;
           out += detail::polygon(f, footprint(Vector3(opt.foot_length, opt.foot_width, 0), fs.pose),
                                  left ? "footstep left" : "footstep right",
                                  left ? "fill=\"#4c9a2a\" fill-opacity=\"0.75\" stroke=\"#2d5c19\""

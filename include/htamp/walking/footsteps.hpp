@@ -10,16 +10,18 @@
 
 #include "htamp/core/angles.hpp"
 #include "htamp/core/pose.hpp"
+#include "htamp/core/types.hpp"
 
 namespace htamp::walking {
 
-enum class Foot { Left, Right };
+/// A foot is a side: the one left/right enum of core/types.hpp.
+using Foot = Side;
 
-inline const char* foot_name(Foot f) { return f == Foot::Left ? "left" : "right"; }
+inline const char* foot_name(Foot f) { return f == Foot::left ? "left" : "right"; }
 
 /// One placed foot: the world pose of its sole frame on the floor.
 struct Footstep {
-  Foot foot = Foot::Left;
+  Foot foot = Foot::left;
   Pose2 pose;
 };
 
@@ -59,7 +61,7 @@ struct SoleBox {
 };
 inline SoleBox sole_box(const FootstepParams& p, Foot foot) {
   const double cy = 0.5 * (p.sole_y_min + p.sole_y_max);
-  return {0.5 * (p.sole_x_min + p.sole_x_max), foot == Foot::Left ? cy : -cy,
+  return {0.5 * (p.sole_x_min + p.sole_x_max), foot == Foot::left ? cy : -cy,
           0.5 * (p.sole_x_max - p.sole_x_min), 0.5 * (p.sole_y_max - p.sole_y_min)};
 }
 /// World planar pose of the centre of `foot`'s sole rectangle when the sole frame is at `sole`.
@@ -70,7 +72,7 @@ inline Pose2 sole_box_pose(const FootstepParams& p, Foot foot, const Pose2& sole
 
 /// Where a foot stands when the walking base (the midpoint between the soles) is at `base`.
 inline Pose2 foot_pose(const FootstepParams& p, Foot foot, const Pose2& base) {
-  return base * Pose2{0.0, foot == Foot::Left ? 0.5 * p.stance_width : -0.5 * p.stance_width, 0.0};
+  return base * Pose2{0.0, foot == Foot::left ? 0.5 * p.stance_width : -0.5 * p.stance_width, 0.0};
 }
 
 struct FootstepResult {
@@ -104,7 +106,7 @@ inline bool rectangles_overlap(const Pose2& a, double ahx, double ahy, const Pos
 inline std::string check_step(const FootstepParams& p, const Footstep& stance, const Footstep& swing) {
   if (stance.foot == swing.foot) return "feet do not alternate";
   const Pose2 rel = stance.pose.inverse() * swing.pose;
-  const double side = swing.foot == Foot::Left ? 1.0 : -1.0;
+  const double side = swing.foot == Foot::left ? 1.0 : -1.0;
   const double y = side * rel.y;
   if (rel.x < p.rel_x_min || rel.x > p.rel_x_max) return "step length out of limits";
   if (y < p.rel_y_min || y > p.rel_y_max) return "step width out of limits";
@@ -139,9 +141,9 @@ FootstepResult walk(const std::vector<Pose2>& route, const FootstepParams& p, in
   }
   // Lead with the foot on the side the first move goes toward (a sidestep left starts left).
   const Pose2 first = centres.front().inverse() * centres[1];
-  Foot swing = (first.y > 1e-6 || (std::abs(first.y) <= 1e-6 && first.yaw >= 0)) ? Foot::Left
-                                                                                 : Foot::Right;
-  const Foot stance = swing == Foot::Left ? Foot::Right : Foot::Left;
+  Foot swing = (first.y > 1e-6 || (std::abs(first.y) <= 1e-6 && first.yaw >= 0)) ? Foot::left
+                                                                                 : Foot::right;
+  const Foot stance = swing == Foot::left ? Foot::right : Foot::left;
   Footstep previous{stance, foot_pose(p, stance, centres.front())};
   const auto place = [&](Foot foot, const Pose2& centre) -> bool {
     const Footstep step{foot, foot_pose(p, foot, centre)};
@@ -161,7 +163,7 @@ FootstepResult walk(const std::vector<Pose2>& route, const FootstepParams& p, in
   };
   for (std::size_t i = 1; i < centres.size(); ++i) {
     if (!place(swing, centres[i])) return out;
-    swing = swing == Foot::Left ? Foot::Right : Foot::Left;
+    swing = swing == Foot::left ? Foot::right : Foot::left;
   }
   place(swing, centres.back());  // square up
   return out;

@@ -502,8 +502,8 @@ template <walking_robot R>
 std::optional<VectorX> walk_ready_at(const R& robot, const Pose2& base, const StandingParams& params = {}) {
   const FootstepParams steps = robot.footstep_params();
   return walk_ready_at(robot.model, standing_legs(robot), robot.walk_ready_q,
-                       foot_pose(steps, Foot::Left, base).to_isometry(),
-                       foot_pose(steps, Foot::Right, base).to_isometry(), params);
+                       foot_pose(steps, Foot::left, base).to_isometry(),
+                       foot_pose(steps, Foot::right, base).to_isometry(), params);
 }
 
 }  // namespace htamp::walking

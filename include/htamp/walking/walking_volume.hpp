@@ -245,12 +245,17 @@ inline WalkingVolume derive_walking_volume(const kin::Model& model,
   return v;
 }
 
+/// What a walking robot's volume is derived from besides its posture: its soles, pelvis and steps.
+template <walking_robot R>
+WalkingVolumeSource walking_volume_source(const R& robot) {
+  return {robot.sole_frame(Side::left), robot.sole_frame(Side::right), robot.limbs.legs[0].base_frame,
+          robot.footstep_params()};
+}
+
 /// A walking robot's volume: its model, walk-ready posture, link geometry and step limits.
 template <walking_robot R>
 WalkingVolume derive_walking_volume(const R& robot, const WalkingVolumeParams& p = {}) {
-  const WalkingVolumeSource src{robot.sole_frame(Side::left), robot.sole_frame(Side::right),
-                                robot.limbs.legs[0].base_frame, robot.footstep_params()};
-  return derive_walking_volume(robot.model, robot.walk_ready_q, robot.geometry, src, p);
+  return derive_walking_volume(robot.model, robot.walk_ready_q, robot.geometry, walking_volume_source(robot), p);
 }
 
 /// The volume while holding an object: `size` (full extents) at `base_T_object`, the object's pose

@@ -20,6 +20,7 @@
 #include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 
 #include "htamp/collision/concepts.hpp"
@@ -35,6 +36,9 @@ enum class FclPairPolicy : std::uint8_t {
 
 struct FclBackendParams {
   FclPairPolicy pairs = FclPairPolicy::Fastest;
+  /// When set, counts the pair tests and distance queries that reach FCL (relaxed increments;
+  /// shared by every copy of the backend, so it may be read after planning in copies).
+  std::atomic<std::uint64_t>* fcl_calls = nullptr;
 };
 
 /// The narrow phase of FclBackend. Also usable alone on placed shapes (benchmarks, tests).
@@ -69,6 +73,7 @@ class FclNarrowphase {
 
   /// Through FCL whatever the policy: GJKSolver_libccd::shapeIntersect without contacts.
   bool fcl_intersect(const collision::PlacedShape& a, const collision::PlacedShape& b) const {
+    if (params_.fcl_calls) params_.fcl_calls->fetch_add(1, std::memory_order_relaxed);
     const Isometry3 Ta = a.world_T_shape(), Tb = b.world_T_shape();
     return with_fcl_shape(a, [&](const auto& sa) {
       return with_fcl_shape(b, [&](const auto& sb) {
@@ -79,6 +84,7 @@ class FclNarrowphase {
 
   /// Euclidean distance by FCL (libccd GJK, or FCL's closed form for sphere pairs); 0 on contact.
   double distance(const collision::PlacedShape& a, const collision::PlacedShape& b) const {
+    if (params_.fcl_calls) params_.fcl_calls->fetch_add(1, std::memory_order_relaxed);
     const Isometry3 Ta = a.world_T_shape(), Tb = b.world_T_shape();
     return with_fcl_shape(a, [&](const auto& sa) {
       return with_fcl_shape(b, [&](const auto& sb) {

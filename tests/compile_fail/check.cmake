@@ -1,0 +1,26 @@
+# Compiles SOURCE once per case FIRST..LAST: case 0 must compile, every other case must fail with a
+# diagnostic that names one of the concepts (MATCH). Run by CTest (cmake -P), a few cases a test.
+#   -DCXX=compiler -DSOURCE=file.cpp -DFIRST=n -DLAST=m -DINCLUDES=a|b -DMATCH=regex -DOUT=dir
+file(MAKE_DIRECTORY ${OUT})
+string(REPLACE "|" ";" INCLUDES "${INCLUDES}")
+set(flags -std=c++20 -fsyntax-only)
+foreach(dir IN LISTS INCLUDES)
+  list(APPEND flags -isystem ${dir})
+endforeach()
+foreach(n RANGE ${FIRST} ${LAST})
+  execute_process(COMMAND ${CXX} ${flags} -DHTAMP_CASE=${n} ${SOURCE}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(n EQUAL 0)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "case 0 (nothing taken away) does not compile:\n${err}")
+    endif()
+  else()
+    if(rc EQUAL 0)
+      message(FATAL_ERROR "case ${n} compiles: the concept accepted a type missing a requirement")
+    endif()
+    if(NOT err MATCHES "${MATCH}")
+      message(FATAL_ERROR "case ${n} fails, but not on the concept (${MATCH}):\n${err}")
+    endif()
+    message(STATUS "case ${n}: rejected as it must be")
+  endif()
+endforeach()
