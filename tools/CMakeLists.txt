@@ -1,8 +1,12 @@
-# htamp-plan and htamp-validate (see tools/*.cpp): built into ${PROJECT_BINARY_DIR}/bin, installed to bin/.
-set(HTAMP_TOOLS htamp-validate htamp-plan)
+# htamp-plan, htamp-validate and htamp-view (see tools/*.cpp): built into ${PROJECT_BINARY_DIR}/bin, installed to bin/.
+set(HTAMP_TOOLS htamp-validate htamp-plan htamp-view)
 
 add_executable(htamp-validate htamp_validate.cpp)
 add_executable(htamp-plan htamp_plan.cpp)
+add_executable(htamp-view htamp_view.cpp)
+include(viewer/three_js.cmake)  # htamp_three_js: three.js embedded for the replay pages (docs/viewer.md)
+target_link_libraries(htamp-plan PRIVATE htamp_three_js)
+target_link_libraries(htamp-view PRIVATE htamp_three_js)
 
 foreach(tool IN LISTS HTAMP_TOOLS)
   target_link_libraries(${tool} PRIVATE htamp::htamp htamp_warnings)
