@@ -196,6 +196,25 @@ actions.forEach(function (a, i) {
   for (let k = 0; k < a.count; ++k) timeline.push({ action: i, config: k });
 });
 if (!timeline.length) timeline.push({ action: -1, config: 0 });
+// Footsteps shown at (action, config): all of the earlier moves', and the first `config` of this
+// move's (configuration k of a move stands after its k-th step).
+(function () {
+  let left = 0, right = 0;
+  actions.forEach(function (a) {
+    a.stepsBefore = { left: left, right: right };
+    a.stepsTaken = [{ left: 0, right: 0 }];
+    if (!a.route) return;
+    a.footsteps.forEach(function (f) {
+      if (f.foot === 'left') ++left; else ++right;
+      a.stepsTaken.push({ left: left - a.stepsBefore.left, right: right - a.stepsBefore.right });
+    });
+  });
+})();
+function footstepCounts(ai, k) {
+  if (ai < 0) return { left: 0, right: 0 };
+  const a = actions[ai], t = a.stepsTaken[Math.min(k, a.stepsTaken.length - 1)];
+  return { left: a.stepsBefore.left + t.left, right: a.stepsBefore.right + t.right };
+}
 
 // The configuration at action a, configuration k + u (u in [0, 1): towards the next one).
 function configAt(a, k, u) {
@@ -311,18 +330,24 @@ function buildScene() {
     solid.add(edges);
     fields[f.name] = { solid: solid, edges: edges };
   });
-  // Footsteps: one flat rectangle each, shown once taken.
+  // Footsteps: a flat rectangle each, left and right one instanced mesh each (one draw call), in plan
+  // order, so that the steps taken so far are always a prefix of each (see footstepCounts).
   const footGeom = new T3.BoxBufferGeometry(robot.foot[0], robot.foot[1], 0.004);
-  const leftMat = lambert(0x4f7fd8), rightMat = lambert(0xe07b39);
-  const steps = [];
-  actions.forEach(function (a) {
-    if (!a.route) return;
-    a.stepMeshes = a.footsteps.map(function (f) {
-      const m = placed(footGeom, f.foot === 'left' ? leftMat : rightMat, f.pose[0], f.pose[1], 0.003, f.pose[2]);
-      m.visible = false;
-      steps.push(m);
-      return m;
+  const feet = {};
+  [['left', 0x4f7fd8], ['right', 0xe07b39]].forEach(function (side) {
+    const list = [];
+    actions.forEach(function (a) { if (a.route) a.footsteps.forEach(function (f) { if (f.foot === side[0]) list.push(f); }); });
+    const m = new T3.InstancedMesh(footGeom.clone(), lambert(side[1]), Math.max(1, list.length));
+    list.forEach(function (f, i) {
+      const T = fromPlanar(f.pose[0], f.pose[1], f.pose[2], 0.003), o = new T3.Object3D();
+      setMatrix(o, T);
+      m.setMatrixAt(i, o.matrix);
     });
+    m.instanceMatrix.needsUpdate = true;
+    m.frustumCulled = false;
+    m.count = 0;
+    s3.add(m);
+    feet[side[0]] = m;
   });
   // The route lines of every move, faint.
   const routeMat = new T3.LineBasicMaterial({ color: 0x8a8f99 });
@@ -371,7 +396,7 @@ function buildScene() {
   });
   return { scene: s3, objects: objects, buttons: buttons, fields: fields, onMat: onMat, offMat: offMat,
            fieldOn: fieldOn, fieldOff: fieldOff, edgeOn: edgeOn, edgeOff: edgeOff,
-           steps: steps, robotGroup: robotGroup, bodyNodes: bodyNodes };
+           feet: feet, robotGroup: robotGroup, bodyNodes: bodyNodes };
 }
 
 // ---- cameras: orbit (drag, right-drag or shift-drag pans, wheel zooms) and a fixed top view --------
@@ -381,9 +406,14 @@ function resetOrbit() {
   orbit.target = [(r.min[0] + r.max[0]) / 2, (r.min[1] + r.max[1]) / 2, 0.6];
   orbit.radius = 0.95 * Math.max(r.max[0] - r.min[0], r.max[1] - r.min[1]) + 1.5;
   orbit.azimuth = -2.1; orbit.elevation = 0.75;
+  if (follow) { orbit.radius = 5.5; followRobot(shown); }
 }
-resetOrbit();
 let topView = params.camera === 'top';
+let follow = params.follow !== '0';  // the orbit's centre moves with the robot
+function followRobot(p) {
+  if (!follow || !p) return;
+  orbit.target = [p.world[0].t[0], p.world[0].t[1], 0.7];
+}
 function width() { return Math.max(1, container.clientWidth || window.innerWidth || 800); }
 function height() { return Math.max(1, container.clientHeight || window.innerHeight || 600); }
 function camera() {
@@ -410,6 +440,7 @@ function camera() {
 // ---- showing one moment of the plan --------------------------------------------------------------
 let cursor = 0, phase = 0;  // global frame index and the fraction towards the next one
 let shown = null;           // what was last computed (for the DOM state)
+resetOrbit();
 function objectMatrix(p) { return fromPlanar(p[0], p[1], p[3], p[2]); }
 function pose(frame, u) {
   const f = timeline[frame], a = actions[f.action];
@@ -435,15 +466,9 @@ function applyToScene(p) {
     f.solid.material = on ? view3d.fieldOn : view3d.fieldOff;
     f.edges.material = on ? view3d.edgeOn : view3d.edgeOff;
   }
-  // Footsteps: those of earlier moves, and those of the current move taken so far.
-  actions.forEach(function (a, i) {
-    if (!a.stepMeshes) return;
-    const n = a.stepMeshes.length;
-    let taken = 0;
-    if (i < p.action) taken = n;
-    else if (i === p.action) taken = Math.min(n, p.config + (p.frame === timeline.length - 1 ? 1 : 0));
-    a.stepMeshes.forEach(function (m, k) { m.visible = k < taken; });
-  });
+  const steps = footstepCounts(p.action, p.config);
+  view3d.feet.left.count = steps.left;
+  view3d.feet.right.count = steps.right;
   view3d.robotGroup.visible = params.robot !== '0';
 }
 function render() {
@@ -452,7 +477,7 @@ function render() {
 }
 
 // ---- the DOM state: what tests and links read ---------------------------------------------------
-const frameTimes = { median: null, frames: 0 };
+const frameTimes = { median: null, kinematics: null, render: null, frames: 0 };
 function round(v, d) { const m = Math.pow(10, d); return Math.round(v * m) / m; }
 function writeState(p) {
   const a = actions[p.action];
@@ -468,10 +493,12 @@ function writeState(p) {
     palm_frame: hand, palm_pose: toPose7(p.palm).map(function (v) { return round(v, 9); }),
     base_pose: base.map(function (v) { return round(v, 6); }),
     held: p.held || null,
+    footsteps_shown: footstepCounts(p.action, p.config),
     blocks: blocks, fields: p.state.fields, buttons: p.state.buttons,
     camera: topView ? 'top' : 'orbit', robot_shown: params.robot !== '0',
     webgl: !!renderer,
     frame_ms_median: frameTimes.median, frame_ms_frames: frameTimes.frames,
+    frame_ms_kinematics: frameTimes.kinematics, frame_ms_render: frameTimes.render,
     errors: errors.slice()
   };
   stateEl.textContent = JSON.stringify(s);
@@ -482,17 +509,18 @@ const panel = document.createElement('div');
 panel.id = 'htamp-panel';
 panel.innerHTML =
   '<h1></h1><div class="action"></div><div class="config"></div>' +
-  '<div class="row"><button data-do="first" title="start (Home)">&#x23EE;</button>' +
-  '<button data-do="prevAction" title="previous action (PageUp, p)">&#x23EA;</button>' +
-  '<button data-do="prevConfig" title="previous configuration (Left)">&#x25C0;</button>' +
-  '<button data-do="play" title="play / pause (Space)">&#x25B6;</button>' +
-  '<button data-do="nextConfig" title="next configuration (Right)">&#x25B6;&#x25B6;</button>' +
-  '<button data-do="nextAction" title="next action (PageDown, n)">&#x23E9;</button>' +
-  '<button data-do="last" title="end (End)">&#x23ED;</button></div>' +
+  '<div class="row"><button data-do="first" title="start (Home)">|&lt;</button>' +
+  '<button data-do="prevAction" title="previous action (PageUp, p)">&lt;&lt;</button>' +
+  '<button data-do="prevConfig" title="previous configuration (Left)">&lt;</button>' +
+  '<button data-do="play" title="play / pause (Space)" class="play">play</button>' +
+  '<button data-do="nextConfig" title="next configuration (Right)">&gt;</button>' +
+  '<button data-do="nextAction" title="next action (PageDown, n)">&gt;&gt;</button>' +
+  '<button data-do="last" title="end (End)">&gt;|</button></div>' +
   '<div class="row"><input type="range" min="0" step="1" value="0"></div>' +
-  '<div class="row">speed <select></select> <label><input type="checkbox" class="top"> top view (t)</label></div>' +
+  '<div class="row">speed <select></select> <label><input type="checkbox" class="top"> top view (t)</label>' +
+  '<label><input type="checkbox" class="follow"> follow (f)</label></div>' +
   '<div class="keys">Space play/pause &middot; &larr;/&rarr; configuration &middot; PgUp/PgDn or p/n action &middot; ' +
-  'Home/End &middot; +/- speed &middot; t top view &middot; r reset view &middot; drag to orbit, right-drag to pan, wheel to zoom</div>' +
+  'Home/End &middot; +/- speed &middot; t top view &middot; f follow the robot &middot; r reset view &middot; drag to orbit, right-drag to pan, wheel to zoom</div>' +
   '<div class="error"></div>';
 if (params.panel !== '0') document.body.appendChild(panel);
 const q = function (sel) { return panel.querySelector(sel); };
@@ -503,12 +531,13 @@ const speeds = [0.25, 0.5, 1, 2, 4, 8, 16];
 let speed = 1;
 speeds.forEach(function (v) { const o = document.createElement('option'); o.value = String(v); o.textContent = v + 'x'; if (v === 1) o.selected = true; q('select').appendChild(o); });
 q('input.top').checked = topView;
+q('input.follow').checked = follow;
 function updatePanel() {
   const f = timeline[cursor], a = actions[f.action];
   q('.action').textContent = a ? 'action ' + (f.action + 1) + ' of ' + actions.length + ': ' + a.label + '  (actions[' + f.action + '])' : 'start (the plan has no actions)';
   q('.config').textContent = a ? (a.route ? 'step ' : 'configuration ') + (f.config + 1) + ' of ' + a.count + ' \u00b7 frame ' + (cursor + 1) + ' of ' + timeline.length : '';
   scrub.value = String(cursor);
-  q('button[data-do=play]').innerHTML = playing ? '&#x23F8;' : '&#x25B6;';
+  q('button[data-do=play]').textContent = playing ? 'pause' : 'play';
   q('.error').textContent = errors.length ? 'errors: ' + errors.join('\n') : '';
 }
 
@@ -518,6 +547,7 @@ function show(frame, u) {
   cursor = Math.max(0, Math.min(timeline.length - 1, frame));
   phase = u || 0;
   shown = pose(cursor, phase);
+  followRobot(shown);
   applyToScene(shown);
   writeState(shown);
   updatePanel();
@@ -556,6 +586,8 @@ panel.addEventListener('click', function (e) {
 scrub.addEventListener('input', function () { go(Number(scrub.value)); });
 q('select').addEventListener('change', function () { speed = Number(q('select').value); });
 q('input.top').addEventListener('change', function () { topView = q('input.top').checked; dirty = true; });
+function setFollow(on) { follow = on; q('input.follow').checked = on; resetOrbit(); dirty = true; }
+q('input.follow').addEventListener('change', function () { setFollow(q('input.follow').checked); });
 function setSpeed(step) {
   const i = Math.max(0, Math.min(speeds.length - 1, speeds.indexOf(speed) + step));
   speed = speeds[i]; q('select').value = String(speed);
@@ -574,6 +606,7 @@ window.addEventListener('keydown', function (e) {
   else if (k === '-') setSpeed(-1);
   else if (k === 't') { topView = !topView; q('input.top').checked = topView; dirty = true; }
   else if (k === 'r') { resetOrbit(); dirty = true; }
+  else if (k === 'f') setFollow(!follow);
   else return;
   e.preventDefault();
 });
@@ -600,6 +633,7 @@ window.addEventListener('mousemove', function (e) {
   drag.x = e.clientX; drag.y = e.clientY;
   if (topView) return;
   if (drag.pan) {
+    if (follow) { follow = false; q('input.follow').checked = false; }
     const s = orbit.radius / height() * 1.0, c = Math.cos(orbit.azimuth), n = Math.sin(orbit.azimuth);
     orbit.target[0] += s * (dx * n + dy * c * Math.sin(orbit.elevation));
     orbit.target[1] += s * (-dx * c + dy * n * Math.sin(orbit.elevation));
@@ -641,22 +675,33 @@ function tick(now) {
 
 // Frame time: forward kinematics, scene update and a finished render (readPixels waits for the GPU)
 // per frame, over `n` frames spread evenly over the whole plan; the median in milliseconds.
+function median(v) {
+  if (!v.length) return null;
+  const s = v.slice().sort(function (a, b) { return a - b; }), m = s.length >> 1;
+  return round(s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2, 3);
+}
 function measureFrames(n) {
   if (!renderer) return;
-  const gl = renderer.getContext(), px = new Uint8Array(4), times = [];
+  const gl = renderer.getContext(), px = new Uint8Array(4), total = [], kin = [], draw = [];
   const count = Math.min(n, timeline.length);
+  renderer.render(view3d.scene, camera());  // (shaders compile on the first render: not a frame)
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
   for (let i = 0; i < count; ++i) {
     const frame = count > 1 ? Math.round(i * (timeline.length - 1) / (count - 1)) : 0;
     const t0 = performance.now();
-    applyToScene(pose(frame, 0));
+    const p = pose(frame, 0);
+    followRobot(p);
+    applyToScene(p);
+    const t1 = performance.now();
     renderer.render(view3d.scene, camera());
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    times.push(performance.now() - t0);
+    const t2 = performance.now();
+    total.push(t2 - t0); kin.push(t1 - t0); draw.push(t2 - t1);
   }
-  times.sort(function (a, b) { return a - b; });
-  const m = times.length >> 1;
-  frameTimes.median = round(times.length % 2 ? times[m] : (times[m - 1] + times[m]) / 2, 3);
-  frameTimes.frames = times.length;
+  frameTimes.median = median(total);
+  frameTimes.kinematics = median(kin);
+  frameTimes.render = median(draw);
+  frameTimes.frames = total.length;
 }
 
 // ---- start ----------------------------------------------------------------------------------------
