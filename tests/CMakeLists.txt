@@ -84,3 +84,8 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/same_seed -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_seed_same_plan.cmake)
   set_tests_properties(cli/same_seed_same_plan PROPERTIES TIMEOUT 300)
 endif()
+
+# The replay page in headless Chromium, and htamp-view's command line (tests/viewer/CMakeLists.txt).
+if(TARGET htamp-plan AND TARGET htamp-view)
+  add_subdirectory(viewer)
+endif()

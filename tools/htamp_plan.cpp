@@ -1,9 +1,9 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--seed N]
 //                          [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]
-//                          [--out PLAN.json] [--svg PLAN.svg] [--quiet]
+//                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
 // Plans a scenario of the htamp-scenario/1 format with the DRC-HUBO (the bundled one, or the
 // variant whose URDF the scenario's robot.model names), shows progress, prints a summary, writes
-// the plan (htamp-plan/1) and its storyboard. --seeds replaces the generated grasp seeds of
+// the plan (htamp-plan/1), its storyboard and its 3-D replay (--html, docs/viewer.md). --seeds replaces the generated grasp seeds of
 // Algorithm 2 with a file of them (htamp-seeds/1); --save-seeds writes the seeds in use.
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
 
@@ -23,11 +23,12 @@
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/io/svg.hpp"
+#include "viewer_robot.hpp"
 
 namespace {
 
 struct Args {
-  std::string scenario, out, svg, seeds, save_seeds;
+  std::string scenario, out, svg, html, seeds, save_seeds;
   htamp::humanoid::RouteStrategy strategy = htamp::humanoid::RouteStrategy::Star;
   htamp::task::SearchControl search = htamp::humanoid::PlannerOptions{}.hbf.search;
   std::uint64_t seed = 1;
@@ -39,7 +40,7 @@ struct Args {
   std::fprintf(stderr,
                "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs]\n"
                "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
-               "                  [--out PLAN.json] [--svg PLAN.svg] [--quiet]\n",
+               "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
                what.c_str());
   std::exit(2);
 }
@@ -81,12 +82,14 @@ Args parse(int argc, char** argv) {
       a.save_seeds = value();
     } else if (arg == "--svg") {
       a.svg = value();
+    } else if (arg == "--html") {
+      a.html = value();
     } else if (arg == "--quiet") {
       a.quiet = true;
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs]\n"
                   "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
-                  "                  [--out PLAN.json] [--svg PLAN.svg] [--quiet]\n");
+                  "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
       std::exit(0);
     } else if (!arg.empty() && arg[0] == '-') {
       usage_error("unknown option " + arg);
@@ -195,6 +198,9 @@ int main(int argc, char** argv) {
   try {
     if (!args.out.empty()) write_file(args.out, htamp::io::write_plan(plan));
     if (!args.svg.empty() && plan.solved) write_file(args.svg, htamp::io::render_svg(scenario, plan));
+    if (!args.html.empty() && plan.solved)
+      write_file(args.html, htamp::io::render_replay_html(scenario, plan, htamp::tools::viewer_robot_of(robot),
+                                                          htamp::tools::three_js()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "htamp-plan: %s\n", e.what());
     return 2;

@@ -1,0 +1,10 @@
+# htamp-view SCENARIO PLAN -o OUT must write exactly EXPECTED (the page htamp-plan --html wrote).
+execute_process(COMMAND ${VIEW} ${SCENARIO} ${PLAN} -o ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+message("${o}${e}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "htamp-view: exit status ${rc}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT} ${EXPECTED} RESULT_VARIABLE differ)
+if(differ)
+  message(FATAL_ERROR "${OUT} differs from ${EXPECTED}")
+endif()
