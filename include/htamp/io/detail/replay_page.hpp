@@ -141,20 +141,23 @@ function placeConfig(joints, rootInBase, x, y, yaw) {
 }
 
 // ---- the timeline: every action's configurations, walking sampled per footstep ------------------
+// Progress along a route counts turning as well as walking (a footstep turns the robot or moves
+// it), so that the base keeps pace with the footsteps also where the robot turns on the spot.
+const TURN_METRES_PER_RADIAN = 0.3;
+function segmentLength(a, b) {
+  return Math.hypot(b[0] - a[0], b[1] - a[1]) + TURN_METRES_PER_RADIAN * Math.abs(wrap(b[2] - a[2]));
+}
 function routeLength(route) {
   let L = 0;
-  for (let i = 1; i < route.length; ++i) L += Math.hypot(route[i][0] - route[i - 1][0], route[i][1] - route[i - 1][1]);
+  for (let i = 1; i < route.length; ++i) L += segmentLength(route[i - 1], route[i]);
   return L;
 }
-function alongRoute(route, s) {  // the planar pose at fraction s of the route's length
+function alongRoute(route, s) {  // the planar pose at fraction s of the route's progress
   const L = routeLength(route);
-  if (route.length < 2 || L <= 1e-12) {
-    const a = route[0], b = route[route.length - 1];
-    return [a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + wrap(b[2] - a[2]) * s];
-  }
+  if (route.length < 2 || L <= 1e-12) return route[route.length - 1].slice();
   let d = s * L;
   for (let i = 1; i < route.length; ++i) {
-    const a = route[i - 1], b = route[i], l = Math.hypot(b[0] - a[0], b[1] - a[1]);
+    const a = route[i - 1], b = route[i], l = segmentLength(a, b);
     if (d <= l || i === route.length - 1) {
       const u = l > 1e-12 ? Math.min(1, Math.max(0, d / l)) : 1;
       return [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u, a[2] + wrap(b[2] - a[2]) * u];
@@ -249,7 +252,7 @@ function worldAt(ai, k) {
 // Durations for playback: standing configurations by their largest joint motion, walking by distance.
 function frameSeconds(a, k) {
   if (!a) return 0.5;
-  if (a.route) return Math.max(0.05, a.length / (a.count - 1) / 0.35);
+  if (a.route) return Math.max(0.05, a.length / (a.count - 1) / 0.3);
   if (k + 1 >= a.configs.length) return 0.25;
   let m = 0;
   const c0 = a.configs[k], c1 = a.configs[k + 1];
