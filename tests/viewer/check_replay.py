@@ -12,7 +12,8 @@ CHECK is one of
   screenshot    top-down screenshots (the page's camera=top) with and without the robot, at the first
                 pick and at the end: the pixels that differ (the robot) lie around the plan's stance
                 there (within 0.25 m), and there are enough of them;
-  frame_time    prints the page's median frame time over every frame of the plan (no pass/fail).
+  frame_time    prints the page's median frame time over --frames frames spread evenly over the whole
+                plan (default 300), and fails when it is --max-ms or more (default 33).
 --break-page checks a copy of the page with a script error injected (the test of the test: it must fail).
 Exit status 0 when the check holds, 1 when it does not, 2 on a usage or environment error.
 """
@@ -32,6 +33,8 @@ def chromium(args, browser, work, timeout=180):
     try:
         r = subprocess.run([browser] + FLAGS + [f"--user-data-dir={profile}", f"--window-size={WIDTH},{HEIGHT}"] + args,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        raise Failed(f"chromium did not finish within {timeout} s: {' '.join(args)}")
     finally:
         shutil.rmtree(profile, ignore_errors=True)
     return r.stdout.decode("utf-8", "replace")
@@ -187,6 +190,8 @@ def main():
     ap.add_argument("--chromium", default="chromium")
     ap.add_argument("--work", default=None)
     ap.add_argument("--break-page", action="store_true")
+    ap.add_argument("--frames", type=int, default=300)
+    ap.add_argument("--max-ms", type=float, default=33.0)
     a = ap.parse_args()
     browser = shutil.which(a.chromium)
     if not browser:
@@ -215,9 +220,12 @@ def main():
                 ap.error("screenshot needs --scenario")
             check_screenshot(page, plan, json.loads(pathlib.Path(a.scenario).read_text()), browser, work)
         else:
-            s = page_state(page, "action=0&config=0&panel=0&bench=all", browser, work)
-            print(f"median frame time {s['frame_ms_median']} ms over {s['frame_ms_frames']} frames "
-                  f"(kinematics {s['frame_ms_kinematics']} ms, render {s['frame_ms_render']} ms)")
+            s = page_state(page, f"action=0&config=0&panel=0&bench={a.frames}", browser, work)
+            print(f"median frame time {s['frame_ms_median']} ms over {s['frame_ms_frames']} of {s['frames']} frames "
+                  f"(kinematics {s['frame_ms_kinematics']} ms, render {s['frame_ms_render']} ms), "
+                  f"window {WIDTH}x{HEIGHT}")
+            if s["frame_ms_median"] is None or s["frame_ms_median"] >= a.max_ms:
+                raise Failed(f"the median frame time {s['frame_ms_median']} ms is not under {a.max_ms} ms")
     except Failed as e:
         print(f"FAILED: {e}")
         return 1

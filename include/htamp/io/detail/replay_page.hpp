@@ -199,24 +199,36 @@ actions.forEach(function (a, i) {
   for (let k = 0; k < a.count; ++k) timeline.push({ action: i, config: k });
 });
 if (!timeline.length) timeline.push({ action: -1, config: 0 });
-// Footsteps shown at (action, config): all of the earlier moves', and the first `config` of this
-// move's (configuration k of a move stands after its k-th step).
+// Footsteps shown at (action, config): those of the last move before this action (the walk that
+// led here), and the first `config` of this move's if it is one (configuration k of a move stands
+// after its k-th step). Older ones are left out: thousands of overlapping footprints cost a
+// software renderer more than the whole robot, and the route lines keep the history.
 (function () {
-  let left = 0, right = 0;
-  actions.forEach(function (a) {
-    a.stepsBefore = { left: left, right: right };
+  let previous = -1;
+  actions.forEach(function (a, i) {
+    a.previousMove = previous;
     a.stepsTaken = [{ left: 0, right: 0 }];
     if (!a.route) return;
+    let left = 0, right = 0;
     a.footsteps.forEach(function (f) {
       if (f.foot === 'left') ++left; else ++right;
-      a.stepsTaken.push({ left: left - a.stepsBefore.left, right: right - a.stepsBefore.right });
+      a.stepsTaken.push({ left: left, right: right });
     });
+    previous = i;
   });
 })();
-function footstepCounts(ai, k) {
-  if (ai < 0) return { left: 0, right: 0 };
-  const a = actions[ai], t = a.stepsTaken[Math.min(k, a.stepsTaken.length - 1)];
-  return { left: a.stepsBefore.left + t.left, right: a.stepsBefore.right + t.right };
+function footstepView(ai, k) {  // [[move index, left steps shown, right steps shown], ...]
+  if (ai < 0) return [];
+  const out = [], a = actions[ai];
+  if (a.previousMove >= 0) {
+    const t = actions[a.previousMove].stepsTaken;
+    out.push([a.previousMove, t[t.length - 1].left, t[t.length - 1].right]);
+  }
+  if (a.route) {
+    const t = a.stepsTaken[Math.min(k, a.stepsTaken.length - 1)];
+    out.push([ai, t.left, t.right]);
+  }
+  return out;
 }
 
 // The configuration at action a, configuration k + u (u in [0, 1): towards the next one).
@@ -266,6 +278,16 @@ const container = document.createElement('div');
 container.id = 'htamp-view';
 document.body.appendChild(container);
 const errors = window.htampErrors;
+let antialias = false;
+// A software rasterizer (SwiftShader, llvmpipe) draws without multisampling unless aa=1 asks for it.
+function softwareRenderer() {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl');
+    const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+    const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+    return /swiftshader|llvmpipe|software/i.test(name);
+  } catch (e) { return false; }
+}
 function hasWebGL() {
   try { const c = document.createElement('canvas'); return !!(c.getContext('webgl') || c.getContext('experimental-webgl')); }
   catch (e) { return false; }
@@ -333,32 +355,38 @@ function buildScene() {
     solid.add(edges);
     fields[f.name] = { solid: solid, edges: edges };
   });
-  // Footsteps: a flat rectangle each, left and right one instanced mesh each (one draw call), in plan
-  // order, so that the steps taken so far are always a prefix of each (see footstepCounts).
-  const footGeom = new T3.BoxBufferGeometry(robot.foot[0], robot.foot[1], 0.004);
-  const feet = {};
-  [['left', 0x4f7fd8], ['right', 0xe07b39]].forEach(function (side) {
-    const list = [];
-    actions.forEach(function (a) { if (a.route) a.footsteps.forEach(function (f) { if (f.foot === side[0]) list.push(f); }); });
-    const m = new T3.InstancedMesh(footGeom.clone(), lambert(side[1]), Math.max(1, list.length));
-    list.forEach(function (f, i) {
-      const T = fromPlanar(f.pose[0], f.pose[1], f.pose[2], 0.003), o = new T3.Object3D();
-      setMatrix(o, T);
-      m.setMatrixAt(i, o.matrix);
-    });
-    m.instanceMatrix.needsUpdate = true;
-    m.frustumCulled = false;
-    m.count = 0;
-    s3.add(m);
-    feet[side[0]] = m;
-  });
-  // The route lines of every move, faint.
-  const routeMat = new T3.LineBasicMaterial({ color: 0x8a8f99 });
+  // Footsteps: a flat rectangle each; per move one instanced mesh per foot (one draw call each),
+  // in step order, so that the steps taken so far are the first `count` instances.
+  const footGeom = new T3.PlaneBufferGeometry(robot.foot[0], robot.foot[1]);
+  const footMat = { left: new T3.MeshBasicMaterial({ color: 0x4f7fd8 }), right: new T3.MeshBasicMaterial({ color: 0xe07b39 }) };
   actions.forEach(function (a) {
-    if (!a.route || a.route.length < 2) return;
-    const g = new T3.BufferGeometry().setFromPoints(a.route.map(function (p) { return new T3.Vector3(p[0], p[1], 0.006); }));
-    s3.add(new T3.Line(g, routeMat));
+    if (!a.route) return;
+    a.stepMeshes = {};
+    ['left', 'right'].forEach(function (side) {
+      const list = a.footsteps.filter(function (f) { return f.foot === side; });
+      const m = new T3.InstancedMesh(footGeom, footMat[side], Math.max(1, list.length));
+      list.forEach(function (f, i) {
+        const o = new T3.Object3D();
+        setMatrix(o, fromPlanar(f.pose[0], f.pose[1], f.pose[2], 0.003));
+        m.setMatrixAt(i, o.matrix);
+      });
+      m.instanceMatrix.needsUpdate = true;
+      m.frustumCulled = false;
+      m.count = 0;
+      m.visible = false;
+      s3.add(m);
+      a.stepMeshes[side] = m;
+    });
   });
+  // The route lines of every move, faint: one line set (one draw call).
+  const routePoints = [];
+  actions.forEach(function (a) {
+    if (!a.route) return;
+    for (let i = 1; i < a.route.length; ++i)
+      routePoints.push(new T3.Vector3(a.route[i - 1][0], a.route[i - 1][1], 0.006), new T3.Vector3(a.route[i][0], a.route[i][1], 0.006));
+  });
+  if (routePoints.length)
+    s3.add(new T3.LineSegments(new T3.BufferGeometry().setFromPoints(routePoints), new T3.LineBasicMaterial({ color: 0x8a8f99 })));
   // The robot: its collision shapes, each under its body's transform.
   const robotGroup = new T3.Group();
   s3.add(robotGroup);
@@ -370,36 +398,54 @@ function buildScene() {
     robotGroup.add(n);
     return n;
   });
+  // Each body's shapes merged into one mesh (one draw call per body), placed in the body's frame.
+  const perBody = bodies.map(function () { return []; });
   robot.shapes.forEach(function (s) {
-    const mat = s.body === handBody ? handMat : robotMat;
-    let g;
-    if (s.kind === 'box') g = new T3.BoxBufferGeometry(s.size[0], s.size[1], s.size[2]);
-    else if (s.kind === 'sphere') g = new T3.SphereBufferGeometry(s.size[0], 16, 12);
-    else if (s.kind === 'cylinder') { g = new T3.CylinderBufferGeometry(s.size[0], s.size[0], s.size[1], 20); g.rotateX(Math.PI / 2); }
-    else if (s.kind === 'capsule') {
-      const holder = new T3.Group();
-      const c = new T3.CylinderBufferGeometry(s.size[0], s.size[0], s.size[1], 20); c.rotateX(Math.PI / 2);
-      holder.add(new T3.Mesh(c, mat));
-      for (const z of [-s.size[1] / 2, s.size[1] / 2]) { const e = new T3.Mesh(new T3.SphereBufferGeometry(s.size[0], 16, 12), mat); e.position.z = z; holder.add(e); }
-      holder.matrixAutoUpdate = false;
-      setMatrix(holder, fromPose7(s.origin));
-      bodyNodes[s.body].add(holder);
-      return;
+    const parts = [];
+    if (s.kind === 'box') parts.push([new T3.BoxBufferGeometry(s.size[0], s.size[1], s.size[2]), 0]);
+    else if (s.kind === 'sphere') parts.push([new T3.SphereBufferGeometry(s.size[0], 16, 12), 0]);
+    else if (s.kind === 'cylinder' || s.kind === 'capsule') {
+      const c = new T3.CylinderBufferGeometry(s.size[0], s.size[0], s.size[1], 20);
+      c.rotateX(Math.PI / 2);
+      parts.push([c, 0]);
+      if (s.kind === 'capsule')
+        for (const z of [-s.size[1] / 2, s.size[1] / 2]) parts.push([new T3.SphereBufferGeometry(s.size[0], 16, 12), z]);
     } else if (s.kind === 'hull') {
       const pos = [];
       s.faces.forEach(function (f) { for (const v of f) pos.push(s.vertices[v][0], s.vertices[v][1], s.vertices[v][2]); });
-      g = new T3.BufferGeometry();
+      const g = new T3.BufferGeometry();
       g.setAttribute('position', new T3.Float32BufferAttribute(pos, 3));
       g.computeVertexNormals();
-    } else return;
-    const m = new T3.Mesh(g, mat);
-    m.matrixAutoUpdate = false;
-    setMatrix(m, fromPose7(s.origin));
-    bodyNodes[s.body].add(m);
+      parts.push([g, 0]);
+    }
+    const place = new T3.Object3D();
+    setMatrix(place, fromPose7(s.origin));
+    parts.forEach(function (part) {
+      const g = part[0].index ? part[0].toNonIndexed() : part[0];
+      if (part[1]) g.translate(0, 0, part[1]);
+      g.applyMatrix(place.matrix);
+      perBody[s.body].push(g);
+    });
+  });
+  perBody.forEach(function (list, j) {
+    if (!list.length) return;
+    let n = 0;
+    list.forEach(function (g) { n += g.attributes.position.count; });
+    const pos = new Float32Array(3 * n), nor = new Float32Array(3 * n);
+    let at = 0;
+    list.forEach(function (g) {
+      pos.set(g.attributes.position.array, 3 * at);
+      nor.set(g.attributes.normal.array, 3 * at);
+      at += g.attributes.position.count;
+    });
+    const merged = new T3.BufferGeometry();
+    merged.setAttribute('position', new T3.BufferAttribute(pos, 3));
+    merged.setAttribute('normal', new T3.BufferAttribute(nor, 3));
+    bodyNodes[j].add(new T3.Mesh(merged, j === handBody ? handMat : robotMat));
   });
   return { scene: s3, objects: objects, buttons: buttons, fields: fields, onMat: onMat, offMat: offMat,
            fieldOn: fieldOn, fieldOff: fieldOff, edgeOn: edgeOn, edgeOff: edgeOff,
-           feet: feet, robotGroup: robotGroup, bodyNodes: bodyNodes };
+           robotGroup: robotGroup, bodyNodes: bodyNodes };
 }
 
 // ---- cameras: orbit (drag, right-drag or shift-drag pans, wheel zooms) and a fixed top view --------
@@ -459,6 +505,7 @@ function pose(frame, u) {
   return { frame: frame, action: f.action, config: f.config, configuration: config, world: world, palm: palm,
            blocks: blocks, state: w.state, held: w.held };
 }
+let shownSteps = [];
 function applyToScene(p) {
   if (!view3d) return;
   p.world.forEach(function (T, j) { setMatrix(view3d.bodyNodes[j], T); });
@@ -469,9 +516,14 @@ function applyToScene(p) {
     f.solid.material = on ? view3d.fieldOn : view3d.fieldOff;
     f.edges.material = on ? view3d.edgeOn : view3d.edgeOff;
   }
-  const steps = footstepCounts(p.action, p.config);
-  view3d.feet.left.count = steps.left;
-  view3d.feet.right.count = steps.right;
+  shownSteps.forEach(function (m) { m.visible = false; });
+  shownSteps = [];
+  footstepView(p.action, p.config).forEach(function (v) {
+    const meshes = actions[v[0]].stepMeshes;
+    meshes.left.count = v[1]; meshes.right.count = v[2];
+    meshes.left.visible = v[1] > 0; meshes.right.visible = v[2] > 0;
+    shownSteps.push(meshes.left, meshes.right);
+  });
   view3d.robotGroup.visible = params.robot !== '0';
 }
 function render() {
@@ -496,10 +548,10 @@ function writeState(p) {
     palm_frame: hand, palm_pose: toPose7(p.palm).map(function (v) { return round(v, 9); }),
     base_pose: base.map(function (v) { return round(v, 6); }),
     held: p.held || null,
-    footsteps_shown: footstepCounts(p.action, p.config),
+    footsteps_shown: footstepView(p.action, p.config).map(function (v) { return { action: v[0], left: v[1], right: v[2] }; }),
     blocks: blocks, fields: p.state.fields, buttons: p.state.buttons,
     camera: topView ? 'top' : 'orbit', robot_shown: params.robot !== '0',
-    webgl: !!renderer,
+    webgl: !!renderer, antialias: antialias,
     frame_ms_median: frameTimes.median, frame_ms_frames: frameTimes.frames,
     frame_ms_kinematics: frameTimes.kinematics, frame_ms_render: frameTimes.render,
     errors: errors.slice()
@@ -713,7 +765,8 @@ if (typeof THREE === 'undefined') window.htampRecordError('three.js did not load
 else if (!hasWebGL()) window.htampRecordError('WebGL is not available: the replay cannot be drawn');
 else {
   try {
-    renderer = new THREE.WebGLRenderer({ antialias: params.aa !== '0', preserveDrawingBuffer: true });
+    antialias = params.aa === '1' || (params.aa !== '0' && !softwareRenderer());
+    renderer = new THREE.WebGLRenderer({ antialias: antialias, preserveDrawingBuffer: true });
     renderer.setPixelRatio(1);
     renderer.setSize(width(), height());
     container.appendChild(renderer.domElement);
