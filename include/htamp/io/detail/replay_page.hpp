@@ -364,7 +364,8 @@ function buildScene() {
     a.stepMeshes = {};
     ['left', 'right'].forEach(function (side) {
       const list = a.footsteps.filter(function (f) { return f.foot === side; });
-      const m = new T3.InstancedMesh(footGeom, footMat[side], Math.max(1, list.length));
+      // (a geometry of its own: r111 keys the instance attributes by geometry)
+      const m = new T3.InstancedMesh(footGeom.clone(), footMat[side], Math.max(1, list.length));
       list.forEach(function (f, i) {
         const o = new T3.Object3D();
         setMatrix(o, fromPlanar(f.pose[0], f.pose[1], f.pose[2], 0.003));
