@@ -199,36 +199,25 @@ actions.forEach(function (a, i) {
   for (let k = 0; k < a.count; ++k) timeline.push({ action: i, config: k });
 });
 if (!timeline.length) timeline.push({ action: -1, config: 0 });
-// Footsteps shown at (action, config): those of the last move before this action (the walk that
-// led here), and the first `config` of this move's if it is one (configuration k of a move stands
-// after its k-th step). Older ones are left out: thousands of overlapping footprints cost a
-// software renderer more than the whole robot, and the route lines keep the history.
+// Footsteps shown at (action, config): the last STEP_WINDOW of those of the last move before this
+// action (the walk that led here) and the first `config` of this move's if it is one (configuration
+// k of a move stands after its k-th step). Older ones are left out: a move can have hundreds of
+// overlapping footprints where the robot turns on the spot, which cost a software renderer more than
+// the whole robot; the route lines keep the whole history.
+const STEP_WINDOW = 48;
 (function () {
   let previous = -1;
   actions.forEach(function (a, i) {
     a.previousMove = previous;
-    a.stepsTaken = [{ left: 0, right: 0 }];
-    if (!a.route) return;
-    let left = 0, right = 0;
-    a.footsteps.forEach(function (f) {
-      if (f.foot === 'left') ++left; else ++right;
-      a.stepsTaken.push({ left: left, right: right });
-    });
-    previous = i;
+    if (a.route) previous = i;
   });
 })();
-function footstepView(ai, k) {  // [[move index, left steps shown, right steps shown], ...]
+function footstepView(ai, k) {
   if (ai < 0) return [];
-  const out = [], a = actions[ai];
-  if (a.previousMove >= 0) {
-    const t = actions[a.previousMove].stepsTaken;
-    out.push([a.previousMove, t[t.length - 1].left, t[t.length - 1].right]);
-  }
-  if (a.route) {
-    const t = a.stepsTaken[Math.min(k, a.stepsTaken.length - 1)];
-    out.push([ai, t.left, t.right]);
-  }
-  return out;
+  const a = actions[ai];
+  let list = a.previousMove >= 0 ? actions[a.previousMove].footsteps : [];
+  if (a.route) list = list.concat(a.footsteps.slice(0, Math.min(k, a.footsteps.length)));
+  return list.slice(-STEP_WINDOW);
 }
 
 // The configuration at action a, configuration k + u (u in [0, 1): towards the next one).
@@ -355,29 +344,17 @@ function buildScene() {
     solid.add(edges);
     fields[f.name] = { solid: solid, edges: edges };
   });
-  // Footsteps: a flat rectangle each; per move one instanced mesh per foot (one draw call each),
-  // in step order, so that the steps taken so far are the first `count` instances.
-  const footGeom = new T3.PlaneBufferGeometry(robot.foot[0], robot.foot[1]);
-  const footMat = { left: new T3.MeshBasicMaterial({ color: 0x4f7fd8 }), right: new T3.MeshBasicMaterial({ color: 0xe07b39 }) };
-  actions.forEach(function (a) {
-    if (!a.route) return;
-    a.stepMeshes = {};
-    ['left', 'right'].forEach(function (side) {
-      const list = a.footsteps.filter(function (f) { return f.foot === side; });
-      // (a geometry of its own: r111 keys the instance attributes by geometry)
-      const m = new T3.InstancedMesh(footGeom.clone(), footMat[side], Math.max(1, list.length));
-      list.forEach(function (f, i) {
-        const o = new T3.Object3D();
-        setMatrix(o, fromPlanar(f.pose[0], f.pose[1], f.pose[2], 0.003));
-        m.setMatrixAt(i, o.matrix);
-      });
-      m.instanceMatrix.needsUpdate = true;
-      m.frustumCulled = false;
-      m.count = 0;
-      m.visible = false;
-      s3.add(m);
-      a.stepMeshes[side] = m;
-    });
+  // Footsteps: a flat rectangle each, one instanced mesh per foot (one draw call each) holding the
+  // footsteps on show (footstepView), refilled when they change.
+  const feet = {};
+  [['left', 0x4f7fd8], ['right', 0xe07b39]].forEach(function (side) {
+    // (a geometry each: r111 keys the instance attributes by geometry)
+    const m = new T3.InstancedMesh(new T3.PlaneBufferGeometry(robot.foot[0], robot.foot[1]),
+                                   new T3.MeshBasicMaterial({ color: side[1] }), STEP_WINDOW);
+    m.frustumCulled = false;
+    m.count = 0;
+    s3.add(m);
+    feet[side[0]] = m;
   });
   // The route lines of every move, faint: one line set (one draw call).
   const routePoints = [];
@@ -446,7 +423,7 @@ function buildScene() {
   });
   return { scene: s3, objects: objects, buttons: buttons, fields: fields, onMat: onMat, offMat: offMat,
            fieldOn: fieldOn, fieldOff: fieldOff, edgeOn: edgeOn, edgeOff: edgeOff,
-           robotGroup: robotGroup, bodyNodes: bodyNodes };
+           feet: feet, robotGroup: robotGroup, bodyNodes: bodyNodes };
 }
 
 // ---- cameras: orbit (drag, right-drag or shift-drag pans, wheel zooms) and a fixed top view --------
@@ -517,14 +494,20 @@ function applyToScene(p) {
     f.solid.material = on ? view3d.fieldOn : view3d.fieldOff;
     f.edges.material = on ? view3d.edgeOn : view3d.edgeOff;
   }
-  shownSteps.forEach(function (m) { m.visible = false; });
-  shownSteps = [];
-  footstepView(p.action, p.config).forEach(function (v) {
-    const meshes = actions[v[0]].stepMeshes;
-    meshes.left.count = v[1]; meshes.right.count = v[2];
-    meshes.left.visible = v[1] > 0; meshes.right.visible = v[2] > 0;
-    shownSteps.push(meshes.left, meshes.right);
-  });
+  const steps = footstepView(p.action, p.config);
+  if (steps.length !== shownSteps.length || steps[0] !== shownSteps[0] || steps[steps.length - 1] !== shownSteps[shownSteps.length - 1]) {
+    const n = { left: 0, right: 0 }, M = new THREE.Matrix4();
+    steps.forEach(function (f) {
+      const c = Math.cos(f.pose[2]), s = Math.sin(f.pose[2]);
+      M.set(c, -s, 0, f.pose[0], s, c, 0, f.pose[1], 0, 0, 1, 0.003, 0, 0, 0, 1);
+      view3d.feet[f.foot === 'left' ? 'left' : 'right'].setMatrixAt(n[f.foot === 'left' ? 'left' : 'right']++, M);
+    });
+    for (const side of ['left', 'right']) {
+      view3d.feet[side].count = n[side];
+      view3d.feet[side].instanceMatrix.needsUpdate = true;
+    }
+    shownSteps = steps;
+  }
   view3d.robotGroup.visible = params.robot !== '0';
 }
 function render() {
@@ -549,7 +532,7 @@ function writeState(p) {
     palm_frame: hand, palm_pose: toPose7(p.palm).map(function (v) { return round(v, 9); }),
     base_pose: base.map(function (v) { return round(v, 6); }),
     held: p.held || null,
-    footsteps_shown: footstepView(p.action, p.config).map(function (v) { return { action: v[0], left: v[1], right: v[2] }; }),
+    footsteps_shown: footstepView(p.action, p.config).length,
     blocks: blocks, fields: p.state.fields, buttons: p.state.buttons,
     camera: topView ? 'top' : 'orbit', robot_shown: params.robot !== '0',
     webgl: !!renderer, antialias: antialias,
