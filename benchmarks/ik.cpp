@@ -1,4 +1,4 @@
-// Whole-body IK benchmarks (issue 3).
+// Whole-body IK benchmarks.
 //   bench_ik [--targets FILE] [--grasps N] [google-benchmark options]
 // 1. Fixed feet: 200 right-palm targets (FILE = ../shared/bench/drchubo_ik_targets.json, or, without
 //    --targets, 200 generated the same way: FK of random right-arm configurations from the stance,

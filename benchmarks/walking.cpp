@@ -1,4 +1,4 @@
-// Walking and standing figures (issue 6), key=value on the last lines:
+// Walking and standing figures, key=value on the last lines:
 //   standing_success, standing_median_ms, standing_p90_ms, standing_rrt_fallbacks,
 //   standing_median_configurations
 //       standing trajectories walk-ready -> grasp configuration for 100 grasp configurations made

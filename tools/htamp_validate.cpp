@@ -1,4 +1,4 @@
-// htamp-validate SCENARIO.json PLAN.json: the independent plan checker (issue 7, docs/validate.md).
+// htamp-validate SCENARIO.json PLAN.json: the independent plan checker (docs/validate.md).
 // Exit status: 0 valid, 1 invalid or not solved, 2 bad input (a file that fails to load).
 
 #include <cstdio>

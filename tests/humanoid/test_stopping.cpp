@@ -1,4 +1,4 @@
-// Stopping and repeating (issue "Hardening"): the time limit is honoured, a cancel flag set from
+// Stopping and repeating: the time limit is honoured, a cancel flag set from
 // another thread stops the planner, the same seed gives the same plan, and unsolvable scenarios
 // end "not solved" with a reason that names what no sample reached.
 #include <catch2/catch.hpp>

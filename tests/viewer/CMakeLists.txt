@@ -1,4 +1,4 @@
-# The replay page in a real browser (issue 16, docs/viewer.md): Debian's chromium, headless, WebGL
+# The replay page in a real browser (docs/viewer.md): Debian's chromium, headless, WebGL
 # by SwiftShader. The fixture viewer/install_chromium installs chromium when it is missing (root
 # only; otherwise it fails and every browser test fails with it: never skipped in silence).
 # viewer/blocks_plan plans blocks (seed 1) with htamp-plan --html; htamp-view writes the same page.

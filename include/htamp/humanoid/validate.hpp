@@ -83,7 +83,7 @@ inline const char* to_string(Check c) noexcept {
   return names[static_cast<std::size_t>(c)];
 }
 
-/// Tolerances and resolutions. The defaults are issue 7's figures; docs/validate.md explains each.
+/// Tolerances and resolutions; docs/validate.md explains each default.
 struct ValidateOptions {
   /// The robot's configuration at the start (walk-ready, at the scenario's start pose; only its
   /// joints matter). Default: the robot's walk-ready posture (walk_ready_q).

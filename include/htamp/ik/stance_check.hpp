@@ -43,7 +43,7 @@ struct HandConstraint {
 /// Passed as a callable so that ik/ does not depend on collision/.
 using SelfCollisionCheck = std::function<bool(const Eigen::Ref<const VectorX>& q)>;
 
-/// Tolerances of the check (the figures by default).
+/// Tolerances of the check: 0.1 mm and 1 mrad for feet and hand, the CoM 1 cm inside the polygon.
 struct StanceTolerances {
   double position = 1e-4;  ///< [m] feet and hand
   double angle = 1e-3;     ///< [rad] feet and hand

@@ -1,5 +1,5 @@
 #pragma once
-// The plan file format htamp-plan/1 (../shared/spec/plan-format.md): the value type, a
+// The plan file format htamp-plan/1 (docs/formats.md): the value type, a
 // deterministic writer and a validating loader.
 
 #include <array>

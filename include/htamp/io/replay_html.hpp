@@ -1,5 +1,5 @@
 #pragma once
-// A plan as one self-contained HTML page that replays it in 3-D (issue 16, docs/viewer.md): the
+// A plan as one self-contained HTML page that replays it in 3-D (docs/viewer.md): the
 // scenario (room, obstacles, tables, blocks, buttons, force fields) and the robot drawn from its
 // collision geometry, posed by forward kinematics that the page computes from the robot model it
 // embeds. The page's script and style live in detail/replay_page.hpp; three.js is passed in as

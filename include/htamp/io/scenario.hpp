@@ -1,5 +1,5 @@
 #pragma once
-// The scenario file format htamp-scenario/1 (../shared/spec/scenario-format.md): the value type,
+// The scenario file format htamp-scenario/1 (docs/formats.md): the value type,
 // the loader with the spec's validation, a writer, and derived geometry (table tops, object poses).
 
 #include <algorithm>
