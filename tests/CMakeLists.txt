@@ -34,6 +34,8 @@ endforeach()
 
 # Negative compile tests: a robot missing one requirement of walking_robot / humanoid_robot is
 # rejected by the concept (tests/compile_fail/check.cmake compiles each case with -fsyntax-only).
+# Not in the sanitizer build: nothing runs, and the Release build already compiles them.
+if(NOT HTAMP_SANITIZE)
 set(htamp_cf_includes ${PROJECT_SOURCE_DIR}/include)
 foreach(dep Eigen3::Eigen nlohmann_json::nlohmann_json)
   get_target_property(dirs ${dep} INTERFACE_INCLUDE_DIRECTORIES)
@@ -51,6 +53,7 @@ foreach(range 0:1 2:3 4:5 6:7)  # cases of robot_concepts.cpp, two a test so tha
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compile_fail -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check.cmake)
   set_tests_properties(compile_fail/robot_concepts_${first}_${last} PROPERTIES TIMEOUT 600)
 endforeach()
+endif()
 
 # The command line on bad input: every file of the bad-scenario corpus exits 2 with its field named.
 if(TARGET htamp-plan)
