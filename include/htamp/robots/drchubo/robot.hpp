@@ -124,20 +124,22 @@ inline constexpr double walking_height = 1.8;
 /// `Robot()` is the bundled model; `Robot(path)` reads a variant of it (its own limits, inertias,
 /// link boxes, limb lengths) and throws kin::UrdfError naming the file and what does not fit: a
 /// broken URDF, a missing DRC-HUBO joint or link, limbs whose axes the closed-form IK cannot solve.
+// The numbers in the comments (w1..w7, h1..h10) are the requirements of walking::walking_robot
+// and humanoid::humanoid_robot that each member meets.
 struct Robot {
-  using LegIk = drchubo::LegIk;
-  using ArmIk = drchubo::ArmIk;
+  using LegIk = drchubo::LegIk;  // w1
+  using ArmIk = drchubo::ArmIk;  // h1
 
-  kin::Model model;
+  kin::Model model;  // w2
   std::unique_ptr<LegIk> left_leg, right_leg;
   std::unique_ptr<ArmIk> left_arm, right_arm;
-  ik::HumanoidLimbs<LegIk, ArmIk> limbs;
-  collision::RobotGeometry geometry;
-  VectorX walk_ready_q;           ///< walk-ready with the walking base at the origin
+  ik::HumanoidLimbs<LegIk, ArmIk> limbs;  // w3, h1
+  collision::RobotGeometry geometry;      // w6
+  VectorX walk_ready_q;           ///< walk-ready with the walking base at the origin (w5)
   Isometry3 base_T_pelvis;        ///< the root link relative to the walking base (sole midpoint)
   std::array<Isometry3, 2> base_T_sole;  ///< left, right soles relative to the walking base
-  Index l_sole = 0, r_sole = 0, l_palm = 0, r_palm = 0, pelvis = 0, torso = 0;
-  ik::SeedStore seeds;
+  Index l_sole = 0, r_sole = 0, l_palm = 0, r_palm = 0, pelvis = 0, torso = 0;  // pelvis: h2
+  ik::SeedStore seeds;  // h6
 
   Robot() : Robot(urdf_path()) {}
   explicit Robot(const std::string& urdf) : model(load_model_from(urdf)) {
@@ -211,10 +213,10 @@ struct Robot {
     out.segment<4>(3) << r.x(), r.y(), r.z(), r.w();
     return out;
   }
-  /// The walk-ready configuration standing at `base`.
+  /// The walk-ready configuration standing at `base` (h8).
   VectorX walk_ready_at(const Pose2& base) const { return at_base(base, walk_ready_q); }
 
-  /// Both feet fixed at the soles of a stance at `base`.
+  /// Both feet fixed at the soles of a stance at `base` (h7).
   ik::StanceConstraints fixed_feet(const Pose2& base) const {
     const Isometry3 B = base.to_isometry();
     ik::StanceConstraints c;
@@ -224,7 +226,7 @@ struct Robot {
                       sole(right_sole_rectangle)});
     return c;
   }
-  /// Both feet anywhere flat on z = 0 (x, y and yaw free): the paper's grasping configurations.
+  /// Both feet anywhere flat on z = 0 (x, y and yaw free): the paper's grasping configurations (h7).
   ik::StanceConstraints free_feet() const {
     constraints::Bounds b = constraints::Bounds::Zero();
     for (int i : {0, 1, 5}) {
@@ -237,7 +239,7 @@ struct Robot {
     return c;
   }
 
-  /// The walking base of a configuration: the midpoint of its soles, heading along them.
+  /// The walking base of a configuration: the midpoint of its soles, heading along them (h8).
   Pose2 stance_of(kin::Data& d, const VectorX& q) const {
     kin::forward_kinematics(model, d, q);
     const Pose2 l = planar_of(kin::frame_placement(model, d, l_sole));
