@@ -26,6 +26,7 @@
 #include "htamp/io/scenario.hpp"
 #include "htamp/io/svg.hpp"
 #include "htamp/robots/bundled.hpp"
+#include "guarded_main.hpp"
 #include "viewer_robot.hpp"
 
 namespace {
@@ -123,7 +124,7 @@ int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& s
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   const Args args = parse(argc, argv);
   htamp::io::Scenario scenario;
   try {
@@ -221,3 +222,7 @@ int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& s
 }
 
 }  // namespace
+
+int main(int argc, char** argv) {
+  return htamp::tools::guarded_main("htamp-plan", [&] { return run(argc, argv); });
+}

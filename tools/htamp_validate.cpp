@@ -13,6 +13,7 @@
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/robots/bundled.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -71,14 +72,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // No input may crash the program: anything unexpected is reported as bad input.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "htamp-validate: error: " << e.what() << "\n";
-    return 2;
-  } catch (...) {
-    std::cerr << "htamp-validate: unknown error\n";
-    return 2;
-  }
+  return htamp::tools::guarded_main("htamp-validate", [&] { return run(argc, argv); });
 }

@@ -15,6 +15,7 @@
 #include "htamp/io/plan.hpp"
 #include "htamp/io/replay_html.hpp"
 #include "htamp/io/scenario.hpp"
+#include "guarded_main.hpp"
 #include "viewer_robot.hpp"
 
 namespace {
@@ -101,14 +102,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // No input may crash the program: anything unexpected is reported as bad input.
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "htamp-view: error: " << e.what() << "\n";
-    return 2;
-  } catch (...) {
-    std::cerr << "htamp-view: unknown error\n";
-    return 2;
-  }
+  return htamp::tools::guarded_main("htamp-view", [&] { return run(argc, argv); });
 }

@@ -12,6 +12,7 @@
 #include "htamp/io/scenario.hpp"
 #include "htamp/kinematics/model.hpp"
 #include "htamp/humanoid/concepts.hpp"
+#include "htamp/humanoid/plan_export.hpp"
 #include "htamp/robots/bundled.hpp"
 
 // three.js r111 (Debian's libjs-three), embedded at build time (tools/CMakeLists.txt).
@@ -22,10 +23,7 @@ namespace htamp::tools {
 
 inline std::string_view three_js() { return {htamp_three_js, htamp_three_js_size}; }
 
-inline io::PoseArray pose_array(const Isometry3& T) {
-  const Quaternion r(T.linear());
-  return {T.translation().x(), T.translation().y(), T.translation().z(), r.w(), r.x(), r.y(), r.z()};
-}
+using humanoid::pose_array;
 
 /// The page's robot from a kinematic model and its collision shapes. `rest_q` is the walking
 /// posture (a full configuration of `model`), `base_T_root` the root body relative to the walking

@@ -99,12 +99,9 @@ inline double link_reach(const collision::RobotGeometry& g) {
   double r = 0;
   for (const collision::LinkGeometry& l : g.links) {
     const collision::PlacedShape s = collision::place(l.shape, l.frame_T_shape);
-    r = std::max({r, s.aabb.lo.norm(), s.aabb.hi.norm(), Vector3(s.aabb.lo.x(), s.aabb.hi.y(), s.aabb.hi.z()).norm(),
-                  Vector3(s.aabb.hi.x(), s.aabb.lo.y(), s.aabb.hi.z()).norm(),
-                  Vector3(s.aabb.hi.x(), s.aabb.hi.y(), s.aabb.lo.z()).norm(),
-                  Vector3(s.aabb.lo.x(), s.aabb.lo.y(), s.aabb.hi.z()).norm(),
-                  Vector3(s.aabb.lo.x(), s.aabb.hi.y(), s.aabb.lo.z()).norm(),
-                  Vector3(s.aabb.hi.x(), s.aabb.lo.y(), s.aabb.lo.z()).norm()});
+    for (int c = 0; c < 8; ++c)  // the box's corners farthest from the frame origin bound the shape
+      r = std::max(r, Vector3(c & 1 ? s.aabb.hi.x() : s.aabb.lo.x(), c & 2 ? s.aabb.hi.y() : s.aabb.lo.y(),
+                              c & 4 ? s.aabb.hi.z() : s.aabb.lo.z()).norm());
   }
   return r;
 }

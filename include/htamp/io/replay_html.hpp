@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "htamp/io/detail/markup.hpp"
 #include "htamp/io/detail/replay_page.hpp"
 #include "htamp/io/error.hpp"
 #include "htamp/io/plan.hpp"
@@ -103,20 +104,6 @@ inline std::string script_safe_js(std::string_view js) {
     std::string low;
     for (char c : rest) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (low == "script") out.replace(at, 2, "<\\/");
-  }
-  return out;
-}
-
-inline std::string html_escape(std::string_view in) {
-  std::string out;
-  for (char c : in) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
   }
   return out;
 }
@@ -319,7 +306,7 @@ inline std::string render_replay_html(const Scenario& s, const Plan& p, const Vi
   std::string html;
   html.reserve(three_js.size() + (std::size_t{1} << 20));
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>";
-  html += detail::html_escape(title);
+  html += detail::xml_escape(title);
   html += "</title>\n<style>\n";
   html += detail::replay_page_css;
   html += "</style>\n</head>\n<body>\n";

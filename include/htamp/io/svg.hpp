@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "htamp/io/detail/markup.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/replay.hpp"
 #include "htamp/io/scenario.hpp"
@@ -81,20 +82,6 @@ inline std::string num(double v) {
   return s;
 }
 
-inline std::string xml_escape(std::string_view in) {
-  std::string out;
-  for (char c : in) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 /// World (x, y) to panel pixels: x right, y up (so the SVG's y is flipped).
 struct PanelFrame {
