@@ -6,7 +6,12 @@ else()
   set(HTAMP_MASTER_PROJECT OFF)
 endif()
 
-project(htamp VERSION 0.1.0 LANGUAGES CXX
+# One version number: include/htamp/version.hpp's, read here.
+file(STRINGS include/htamp/version.hpp htamp_version_lines REGEX "#define HTAMP_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX REPLACE ".*HTAMP_VERSION_${part} ([0-9]+).*" "\\1" htamp_version_${part} "${htamp_version_lines}")
+endforeach()
+project(htamp VERSION ${htamp_version_MAJOR}.${htamp_version_MINOR}.${htamp_version_PATCH} LANGUAGES CXX
         DESCRIPTION "Humanoid task-and-motion planning with hybrid backward-forward search")
 
 include(GNUInstallDirs)
@@ -23,29 +28,56 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES AND HTAMP_MASTER_PROJE
 endif()
 
 # --- dependencies: Debian 12 packages, found with find_package, nothing vendored ---
+# Eigen is the one dependency of htamp::core. The others are needed only by the components that use
+# them: without urdfdom there is no htamp::urdf, without FCL and libccd no htamp::fcl, and
+# htamp::humanoid needs all of them and nlohmann-json. A project that takes htamp with
+# add_subdirectory and wants only the core may disable those packages (CMAKE_DISABLE_FIND_PACKAGE_<name>).
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 endif()
-find_package(fcl 0.7 REQUIRED)
-find_package(ccd REQUIRED)
-find_package(urdfdom REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
+find_package(urdfdom QUIET)
+find_package(fcl 0.7 QUIET)
+find_package(ccd QUIET)
+find_package(nlohmann_json 3.10 QUIET)
 
-# --- the header-only library ---
-include(cmake/sources.cmake)  # HTAMP_HEADERS: the explicit list of public headers
-
-add_library(htamp INTERFACE)
-add_library(htamp::htamp ALIAS htamp)
-target_sources(htamp INTERFACE FILE_SET HEADERS BASE_DIRS include FILES ${HTAMP_HEADERS})
-target_compile_features(htamp INTERFACE cxx_std_20)
-target_link_libraries(htamp INTERFACE Eigen3::Eigen fcl ccd ${urdfdom_LIBRARIES}
-                                      nlohmann_json::nlohmann_json)
-target_include_directories(htamp SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
-# Where the bundled robot data lives: the source tree when used in-tree, share/htamp once installed.
-# The environment variable HTAMP_DATA_DIR overrides both at run time (see core/data_path.hpp).
-target_compile_definitions(htamp INTERFACE
-  "$<BUILD_INTERFACE:HTAMP_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\">"
-  "$<INSTALL_INTERFACE:HTAMP_DATA_DIR=\"$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/htamp\">")
+# --- the header-only library, one INTERFACE target per component ---
+include(cmake/sources.cmake)  # HTAMP_COMPONENTS and HTAMP_HEADERS_<component>
+set(htamp_deps_core Eigen3::Eigen)
+set(htamp_deps_urdf htamp_core urdfdom::urdfdom_model)
+set(htamp_deps_fcl htamp_core fcl ccd)
+set(htamp_deps_humanoid htamp_core htamp_urdf htamp_fcl nlohmann_json::nlohmann_json)
+set(HTAMP_AVAILABLE_COMPONENTS core)
+if(urdfdom_FOUND AND TARGET urdfdom::urdfdom_model)
+  list(APPEND HTAMP_AVAILABLE_COMPONENTS urdf)
+endif()
+if(fcl_FOUND AND ccd_FOUND)
+  list(APPEND HTAMP_AVAILABLE_COMPONENTS fcl)
+endif()
+if("urdf" IN_LIST HTAMP_AVAILABLE_COMPONENTS AND "fcl" IN_LIST HTAMP_AVAILABLE_COMPONENTS AND nlohmann_json_FOUND)
+  list(APPEND HTAMP_AVAILABLE_COMPONENTS humanoid)
+endif()
+foreach(c IN LISTS HTAMP_AVAILABLE_COMPONENTS)
+  add_library(htamp_${c} INTERFACE)
+  add_library(htamp::${c} ALIAS htamp_${c})
+  set_target_properties(htamp_${c} PROPERTIES EXPORT_NAME ${c})
+  target_sources(htamp_${c} INTERFACE FILE_SET HEADERS BASE_DIRS include FILES ${HTAMP_HEADERS_${c}})
+  target_compile_features(htamp_${c} INTERFACE cxx_std_20)
+  target_link_libraries(htamp_${c} INTERFACE ${htamp_deps_${c}})
+endforeach()
+if("humanoid" IN_LIST HTAMP_AVAILABLE_COMPONENTS)
+  # Where the bundled robot data lives: the source tree when used in-tree, share/htamp once installed.
+  # The environment variable HTAMP_DATA_DIR overrides both at run time (robots/drchubo/model.hpp).
+  target_compile_definitions(htamp_humanoid INTERFACE
+    "$<BUILD_INTERFACE:HTAMP_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\">"
+    "$<INSTALL_INTERFACE:HTAMP_DATA_DIR=\"$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/htamp\">")
+  # htamp::htamp: everything (what the tools, examples and tests use).
+  add_library(htamp INTERFACE)
+  add_library(htamp::htamp ALIAS htamp)
+  target_link_libraries(htamp INTERFACE htamp_humanoid)
+elseif(HTAMP_MASTER_PROJECT)
+  message(FATAL_ERROR "htamp: building htamp itself needs urdfdom, FCL, libccd and nlohmann-json "
+                      "(scripts/install-deps installs them); found components: ${HTAMP_AVAILABLE_COMPONENTS}")
+endif()
 
 # Warnings for our own targets (never pushed onto consumers).
 add_library(htamp_warnings INTERFACE)
@@ -64,8 +96,13 @@ if(HTAMP_SANITIZE)
 endif()
 
 if(HTAMP_BUILD_TESTS)
-  set_target_properties(htamp PROPERTIES VERIFY_INTERFACE_HEADER_SETS ON)
+  foreach(c IN LISTS HTAMP_AVAILABLE_COMPONENTS)
+    set_target_properties(htamp_${c} PROPERTIES VERIFY_INTERFACE_HEADER_SETS ON)
+  endforeach()
   enable_testing()
+endif()
+if(HTAMP_BUILD_EXAMPLES OR HTAMP_BUILD_TESTS OR HTAMP_BUILD_BENCHMARKS)
+  add_subdirectory(tools/instances)  # htamp_instances: what the programs below share, compiled once
 endif()
 if(HTAMP_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -78,12 +115,19 @@ if(HTAMP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
-# --- packaging ---
+# --- packaging: one export set per component, so that a consumer of htamp::core finds no FCL ---
 if(HTAMP_INSTALL)
   set(HTAMP_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/htamp)
-  install(TARGETS htamp EXPORT htamp-targets FILE_SET HEADERS)
-  install(EXPORT htamp-targets NAMESPACE htamp:: DESTINATION ${HTAMP_CMAKE_DIR})
-  install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/htamp)
+  foreach(c IN LISTS HTAMP_AVAILABLE_COMPONENTS)
+    install(TARGETS htamp_${c} EXPORT htamp-${c}-targets FILE_SET HEADERS)
+    if(c STREQUAL "humanoid")
+      install(TARGETS htamp EXPORT htamp-${c}-targets)
+    endif()
+    install(EXPORT htamp-${c}-targets NAMESPACE htamp:: DESTINATION ${HTAMP_CMAKE_DIR})
+  endforeach()
+  if("humanoid" IN_LIST HTAMP_AVAILABLE_COMPONENTS)
+    install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/htamp)
+  endif()
   configure_package_config_file(cmake/htamp-config.cmake.in
       ${PROJECT_BINARY_DIR}/htamp-config.cmake INSTALL_DESTINATION ${HTAMP_CMAKE_DIR})
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/htamp-config-version.cmake
@@ -92,4 +136,3 @@ if(HTAMP_INSTALL)
                 ${PROJECT_BINARY_DIR}/htamp-config-version.cmake
           DESTINATION ${HTAMP_CMAKE_DIR})
 endif()
-export(TARGETS htamp NAMESPACE htamp:: FILE ${PROJECT_BINARY_DIR}/htamp-targets.cmake)

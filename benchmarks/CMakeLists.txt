@@ -5,7 +5,7 @@ file(GLOB HTAMP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 foreach(src IN LISTS HTAMP_BENCH_SOURCES)
   get_filename_component(group ${src} NAME_WE)
   add_executable(bench_${group} ${src})
-  target_link_libraries(bench_${group} PRIVATE htamp::htamp benchmark::benchmark htamp_warnings)
+  target_link_libraries(bench_${group} PRIVATE htamp_instances benchmark::benchmark htamp_warnings)
   target_include_directories(bench_${group} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(bench_${group} PRIVATE HTAMP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                                                     HTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "htamp/backends/fcl/backend.hpp"
-#include "htamp/backends/fcl/reference_world.hpp"
+#include "support/fcl_reference_world.hpp"
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/core/angles.hpp"
 #include "htamp/core/random.hpp"

@@ -18,6 +18,7 @@
 #include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/scenario.hpp"
+#include "instances.hpp"
 #include "support/report.hpp"
 
 namespace {

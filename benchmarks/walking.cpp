@@ -23,6 +23,7 @@
 
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/collision/robot_geometry.hpp"
+#include "htamp/collision/urdf.hpp"
 #include "htamp/ik/localized_ik.hpp"
 #include "htamp/ik/whole_body_ik.hpp"
 #include "htamp/robots/drchubo/robot.hpp"

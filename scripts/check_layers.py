@@ -20,7 +20,7 @@ ALLOWED = {
     "walking": {"core", "kinematics", "constraints", "ik", "collision", "planning"},
     "humanoid": {"core", "kinematics", "constraints", "ik", "collision", "planning", "task", "walking", "io"},
     "robots": {"core", "kinematics", "constraints", "ik", "collision"},
-    "io": {"core"},
+    "io": {"core", "kinematics", "constraints", "ik"},  # ik: the seed file (io/seeds.hpp)
 }
 # Single headers of other layers a folder may include besides ALLOWED.
 ALLOWED_FILES = {

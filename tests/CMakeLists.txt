@@ -2,8 +2,8 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # One test executable per top folder (tests/<folder>/*.cpp -> test_<folder>), sharing one main.
-add_library(htamp_catch_main STATIC support/catch_main.cpp)
-target_link_libraries(htamp_catch_main PUBLIC Catch2::Catch2 htamp::htamp htamp_warnings)
+add_library(htamp_catch_main STATIC support/catch_main.cpp support/drchubo.cpp)
+target_link_libraries(htamp_catch_main PUBLIC Catch2::Catch2 htamp_instances htamp_warnings)
 target_include_directories(htamp_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(htamp_catch_main PUBLIC
   HTAMP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -11,6 +11,16 @@ target_compile_definitions(htamp_catch_main PUBLIC
 if(HTAMP_SANITIZE)
   target_compile_definitions(htamp_catch_main PUBLIC HTAMP_TEST_SANITIZED=1)  # tests that only cost time skip
 endif()
+
+# One precompiled header (Eigen and Catch2) shared by every test target (REUSE_FROM). Not the
+# library itself: a header-only library's inline functions instantiate their templates in every unit
+# that includes them, used or not, so a precompiled <htamp/htamp.hpp> made each unit pay for all of
+# it (an empty unit including it takes ~75 s of template instantiation).
+add_library(htamp_test_pch OBJECT support/pch.cpp)
+target_link_libraries(htamp_test_pch PRIVATE htamp_catch_main)
+target_precompile_headers(htamp_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <catch2/catch.hpp>)
+# Folders whose files define the same helper names, kept as one unit per file.
+set(HTAMP_TEST_NO_UNITY fuzz walking)
 
 # Folders a build leaves out (scripts/test: the sanitizer build skips parallel/, which ThreadSanitizer
 # runs, and fuzz/, whose bodies the libFuzzer stage runs under the same sanitizers).
@@ -28,7 +38,12 @@ foreach(folder IN LISTS HTAMP_TEST_FOLDERS)
   endif()
   add_executable(test_${folder} ${sources})
   target_link_libraries(test_${folder} PRIVATE htamp_catch_main)
-  target_precompile_headers(test_${folder} PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <catch2/catch.hpp>)
+  # One unit per folder (a unity build): the units of a folder instantiate the same templates for
+  # the same robot (the IK, the walking planners, the samplers), which one unit compiles once.
+  if(NOT folder IN_LIST HTAMP_TEST_NO_UNITY)
+    set_target_properties(test_${folder} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
+  target_precompile_headers(test_${folder} REUSE_FROM htamp_test_pch)
   catch_discover_tests(test_${folder} TEST_PREFIX "${folder}/" PROPERTIES TIMEOUT 600)
 endforeach()
 

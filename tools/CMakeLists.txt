@@ -8,8 +8,10 @@ include(viewer/three_js.cmake)  # htamp_three_js: three.js embedded for the repl
 target_link_libraries(htamp-plan PRIVATE htamp_three_js)
 target_link_libraries(htamp-view PRIVATE htamp_three_js)
 
+target_link_libraries(htamp-plan PRIVATE htamp_instances_plan)
+target_link_libraries(htamp-validate PRIVATE htamp_instances_validate)
 foreach(tool IN LISTS HTAMP_TOOLS)
-  target_link_libraries(${tool} PRIVATE htamp::htamp htamp_warnings)
+  target_link_libraries(${tool} PRIVATE htamp_instances_robots htamp_warnings)
   set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endforeach()
 

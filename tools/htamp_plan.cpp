@@ -24,9 +24,11 @@
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
+#include "htamp/io/seeds.hpp"
 #include "htamp/io/svg.hpp"
 #include "htamp/robots/bundled.hpp"
 #include "guarded_main.hpp"
+#include "instances.hpp"
 #include "viewer_robot.hpp"
 
 namespace {
@@ -139,7 +141,7 @@ static int run(int argc, char** argv) {
   // input, named with its field, before any planning.
   std::unique_ptr<const htamp::robots::AnyRobot> robot;
   try {
-    robot = htamp::robots::load_robot(scenario.robot.model, scenario.robot.model_path);
+    robot = htamp::instances::load_robot(scenario.robot.model, scenario.robot.model_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "htamp-plan: %s: robot.model: %s\n", args.scenario.c_str(), e.what());
     return 2;
@@ -157,12 +159,12 @@ int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& s
   const std::string_view hand = robot.palm_name(scenario.robot.hand);
   try {
     if (!args.seeds.empty()) {
-      auto seeds = htamp::ik::SeedStore::load(args.seeds);
-      htamp::ik::check_seeds_against(seeds, robot.model, args.seeds, hand);
+      auto seeds = htamp::io::load_seeds(args.seeds);
+      htamp::io::check_seeds_against(seeds, robot.model, args.seeds, hand);
       options.geometry.seeds = std::make_shared<const htamp::ik::SeedStore>(std::move(seeds));
     }
     if (!args.save_seeds.empty())
-      write_file(args.save_seeds, (options.geometry.seeds ? *options.geometry.seeds : robot.seeds).to_json() + "\n");
+      write_file(args.save_seeds, htamp::io::seeds_to_json(options.geometry.seeds ? *options.geometry.seeds : robot.seeds) + "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "htamp-plan: %s\n", e.what());
     return 2;

@@ -14,6 +14,7 @@
 #include "htamp/io/scenario.hpp"
 #include "htamp/robots/bundled.hpp"
 #include "guarded_main.hpp"
+#include "instances.hpp"
 
 namespace {
 
@@ -49,7 +50,7 @@ int run(int argc, char** argv) {
   // robot) is bad input, not an invalid plan.
   std::unique_ptr<const htamp::robots::AnyRobot> robot;
   try {
-    robot = htamp::robots::load_robot(scenario.robot.model, scenario.robot.model_path);
+    robot = htamp::instances::load_robot(scenario.robot.model, scenario.robot.model_path);
   } catch (const std::exception& e) {
     std::cerr << "htamp-validate: " << scenario_path << ": robot.model: " << e.what() << "\n";
     return 2;

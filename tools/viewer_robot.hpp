@@ -14,6 +14,7 @@
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/humanoid/plan_export.hpp"
 #include "htamp/robots/bundled.hpp"
+#include "robots.hpp"
 
 // three.js r111 (Debian's libjs-three), embedded at build time (tools/CMakeLists.txt).
 extern const char htamp_three_js[];
@@ -89,14 +90,14 @@ inline io::ViewerRobot viewer_robot(const kin::Model& model, const collision::Ro
 template <humanoid::humanoid_robot R>
 io::ViewerRobot viewer_robot_of(const R& robot) {
   const VectorX& q = robot.walk_ready_q;
-  const Isometry3 base_T_root = isometry_from_xyz_wxyz(q[0], q[1], q[2], q[6], q[3], q[4], q[5]);
+  const Isometry3 base_T_root = kin::base_placement(q);
   return viewer_robot(robot.model, robot.geometry, q, base_T_root, std::string(robot.palm_name(Side::left)),
                       std::string(robot.palm_name(Side::right)));
 }
 
 /// The robot a scenario's robot.model names (robots::load_robot). Throws what the loader throws.
 inline io::ViewerRobot load_viewer_robot(const io::Scenario& scenario) {
-  const auto robot = robots::load_robot(scenario.robot.model, scenario.robot.model_path);
+  const auto robot = instances::load_robot(scenario.robot.model, scenario.robot.model_path);
   return robots::visit(*robot, [](const auto& r) { return viewer_robot_of(r); });
 }
 

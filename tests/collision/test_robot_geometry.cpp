@@ -7,6 +7,7 @@
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/collision/robot_geometry.hpp"
+#include "htamp/collision/urdf.hpp"
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/urdf.hpp"
 

@@ -8,6 +8,7 @@
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
+#include "instances.hpp"
 #include "support/drchubo.hpp"
 
 using namespace htamp;

@@ -11,6 +11,7 @@
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
+#include "instances.hpp"
 #include "support/drchubo.hpp"
 
 using namespace htamp;

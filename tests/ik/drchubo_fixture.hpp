@@ -156,4 +156,10 @@ inline ik::SeedStore drchubo_seeds(const DrcHubo& r) {
   return ik::make_grasp_seeds(r.model, r.limbs, r.free_feet(), r.pelvis, r.stance, drchubo_seed_specs(r), d);
 }
 
+/// The DRC-HUBO of the IK tests, built once per process.
+inline const DrcHubo& robot() {
+  static const DrcHubo r;
+  return r;
+}
+
 }  // namespace htamp::ik_test

@@ -7,15 +7,14 @@
 #include <fstream>
 
 #include "drchubo_fixture.hpp"
+#include "htamp/io/seeds.hpp"
 
 using namespace htamp;
 using htamp::ik_test::DrcHubo;
 
+using htamp::ik_test::robot;
+
 namespace {
-const DrcHubo& robot() {
-  static const DrcHubo r;
-  return r;
-}
 const ik::SeedStore& seeds() {
   static const ik::SeedStore s = ik_test::drchubo_seeds(robot());
   return s;
@@ -83,8 +82,8 @@ TEST_CASE("Seed store: save, load, add, replace", "[ik][seeds]") {
   ik::SeedStore s = seeds();
   VectorX q = robot().stance;
   s.add({"mine", "l_palm", q});
-  s.save(path.string());
-  const ik::SeedStore back = ik::SeedStore::load(path.string(), robot().model.nq());
+  io::save_seeds(s, path.string());
+  const ik::SeedStore back = io::load_seeds(path.string(), robot().model.nq());
   REQUIRE(back.size() == s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
     CHECK(back.seeds()[i].name == s.seeds()[i].name);
@@ -112,17 +111,17 @@ TEST_CASE("Seed store: corrupt files raise SeedFileError naming the file", "[ik]
     const std::string path = (dir / file).string();
     REQUIRE(std::filesystem::exists(path));
     try {
-      (void)ik::SeedStore::load(path);
+      (void)io::load_seeds(path);
       FAIL("no error for " << file);
-    } catch (const ik::SeedFileError& e) {
+    } catch (const io::SeedFileError& e) {
       const std::string msg = e.what();
       CHECK(msg.find(path) != std::string::npos);
       CHECK(msg.find(what) != std::string::npos);
     }
   }
-  CHECK_THROWS_AS(ik::SeedStore::load((dir / "does_not_exist.json").string()), htamp::Error);
+  CHECK_THROWS_AS(io::load_seeds((dir / "does_not_exist.json").string()), htamp::Error);
   // The right size for another model is an error too.
-  CHECK_THROWS_AS(ik::SeedStore::load((dir / "ragged_q.json").string(), 3), ik::SeedFileError);
+  CHECK_THROWS_AS(io::load_seeds((dir / "ragged_q.json").string(), 3), io::SeedFileError);
 }
 
 TEST_CASE("Seed store: a file that parses but does not fit the model is refused, seed and field named",
@@ -130,8 +129,8 @@ TEST_CASE("Seed store: a file that parses but does not fit the model is refused,
   const std::filesystem::path dir = std::filesystem::path(HTAMP_TEST_DATA_DIR) / "bad" / "seeds";
   const kin::Model& m = robot().model;
   // The generated seeds fit, for either hand.
-  CHECK_NOTHROW(ik::check_seeds_against(seeds(), m, "generated", drchubo::left_palm_frame));
-  CHECK_NOTHROW(ik::check_seeds_against(seeds(), m, "generated", drchubo::right_palm_frame));
+  CHECK_NOTHROW(io::check_seeds_against(seeds(), m, "generated", drchubo::left_palm_frame));
+  CHECK_NOTHROW(io::check_seeds_against(seeds(), m, "generated", drchubo::right_palm_frame));
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"wrong_size_for_model.json", "seed 0 ('short'): q has 3 entries, the model has nq = 37"},
       {"unknown_hand_frame.json", "hand_frame 'l_hand' is not a frame"},
@@ -142,11 +141,11 @@ TEST_CASE("Seed store: a file that parses but does not fit the model is refused,
   for (const auto& [file, what] : cases) {
     INFO(file);
     const std::string path = (dir / file).string();
-    const ik::SeedStore store = ik::SeedStore::load(path);  // each parses: the model refuses it
+    const ik::SeedStore store = io::load_seeds(path);  // each parses: the model refuses it
     try {
-      ik::check_seeds_against(store, m, path, drchubo::left_palm_frame);
+      io::check_seeds_against(store, m, path, drchubo::left_palm_frame);
       FAIL("no error for " << file);
-    } catch (const ik::SeedFileError& e) {
+    } catch (const io::SeedFileError& e) {
       const std::string msg = e.what();
       CHECK(msg.find(path) != std::string::npos);
       CHECK(msg.find(what) != std::string::npos);

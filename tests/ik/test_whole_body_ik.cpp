@@ -9,11 +9,9 @@
 using namespace htamp;
 using htamp::ik_test::DrcHubo;
 
+using htamp::ik_test::robot;
+
 namespace {
-const DrcHubo& robot() {
-  static const DrcHubo r;
-  return r;
-}
 
 /// A right-palm target from FK of a random right-arm configuration at the stance (as the shared
 /// benchmark makes them).

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/paths.hpp"
 #include "htamp/core/random.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/replay.hpp"
@@ -22,7 +23,6 @@ using namespace htamp::io;
 
 namespace {
 
-const std::string examples_dir = std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios";
 
 std::size_t count(const std::string& hay, const std::string& needle) {
   std::size_t n = 0;
@@ -213,7 +213,7 @@ TEST_CASE("bad plan files are rejected naming the JSON path", "[io][plan][bad]")
 }
 
 TEST_CASE("states along a plan follow picks, places and the wiring", "[io][replay]") {
-  const Scenario s = load_scenario(examples_dir + "/puzzle.json");
+  const Scenario s = load_scenario(test::examples_dir() + "/puzzle.json");
   const Plan p = puzzle_plan();
   const auto st = states_along(s, p);
   REQUIRE(st.size() == p.actions.size() + 1);
@@ -244,7 +244,7 @@ TEST_CASE("states along a plan follow picks, places and the wiring", "[io][repla
 }
 
 TEST_CASE("the storyboard has one panel per stage and every kind of element", "[io][svg]") {
-  const Scenario s = load_scenario(examples_dir + "/puzzle.json");
+  const Scenario s = load_scenario(test::examples_dir() + "/puzzle.json");
   const Plan p = puzzle_plan();
   const auto stages = plan_stages(p);
   REQUIRE(stages.size() == 6);  // start, press_down, pick, place, press_release, walk
@@ -281,11 +281,11 @@ TEST_CASE("the storyboard has one panel per stage and every kind of element", "[
   std::ofstream(dir / "storyboard_puzzle.svg") << svg;
   for (const char* name : {"blocks", "swap", "puzzle"})
     std::ofstream(dir / (std::string("scenario_") + name + ".svg"))
-        << render_scenario_svg(load_scenario(examples_dir + "/" + name + ".json"));
+        << render_scenario_svg(load_scenario(test::examples_dir() + "/" + name + ".json"));
 }
 
 TEST_CASE("names in SVG text are escaped", "[io][svg]") {
-  Scenario s = load_scenario(examples_dir + "/blocks.json");
+  Scenario s = load_scenario(test::examples_dir() + "/blocks.json");
   s.tables[0].name = "<A&B>";
   for (ObjectSpec& o : s.objects) o.on = "<A&B>";
   const std::string svg = render_scenario_svg(s);
@@ -297,7 +297,7 @@ TEST_CASE("names in SVG text are escaped", "[io][svg]") {
 
 TEST_CASE("the fuzz bodies survive the corpus and mutated inputs", "[io][fuzz]") {
   std::vector<std::string> seeds;
-  for (const auto& dir : {std::string(HTAMP_TEST_DATA_DIR) + "/bad/scenario", examples_dir})
+  for (const auto& dir : {std::string(HTAMP_TEST_DATA_DIR) + "/bad/scenario", test::examples_dir()})
     for (const auto& e : fs::directory_iterator(dir)) {
       std::ifstream in(e.path(), std::ios::binary);
       std::ostringstream ss;

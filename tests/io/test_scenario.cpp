@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/paths.hpp"
 #include "htamp/io/scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -16,7 +17,6 @@ using namespace htamp::io;
 
 namespace {
 
-const std::string examples_dir = std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios";
 const std::string bad_dir = std::string(HTAMP_TEST_DATA_DIR) + "/bad/scenario";
 const std::string mini_path = std::string(HTAMP_TEST_DATA_DIR) + "/../io/mini_valid.json";
 
@@ -48,7 +48,7 @@ bool enclosed(const Rect2& target, const std::vector<Rect2>& others, double palm
 TEST_CASE("the three example scenarios load and validate", "[io][scenario]") {
   for (const char* name : {"blocks", "swap", "puzzle"}) {
     INFO(name);
-    const Scenario s = load_scenario(examples_dir + "/" + name + ".json");
+    const Scenario s = load_scenario(test::examples_dir() + "/" + name + ".json");
     CHECK(s.name == name);
     CHECK(s.warnings.empty());
     CHECK(s.robot.model == "drchubo");
@@ -70,7 +70,7 @@ TEST_CASE("the three example scenarios load and validate", "[io][scenario]") {
 }
 
 TEST_CASE("blocks: one blue block is walled in by red ones, the other is free", "[io][scenario]") {
-  const Scenario s = load_scenario(examples_dir + "/blocks.json");
+  const Scenario s = load_scenario(test::examples_dir() + "/blocks.json");
   REQUIRE(s.tables.size() == 2);
   int blue = 0, red = 0;
   for (const ObjectSpec& o : s.objects) {
@@ -94,7 +94,7 @@ TEST_CASE("blocks: one blue block is walled in by red ones, the other is free", 
 }
 
 TEST_CASE("swap: the passage is narrower than the walking volume is wide, fields are wired", "[io][scenario]") {
-  const Scenario s = load_scenario(examples_dir + "/swap.json");
+  const Scenario s = load_scenario(test::examples_dir() + "/swap.json");
   CHECK(s.tables.size() == 2);
   CHECK(s.force_fields.size() == 2);
   CHECK(s.wiring.size() == 2);
@@ -121,7 +121,7 @@ TEST_CASE("swap: the passage is narrower than the walking volume is wide, fields
 }
 
 TEST_CASE("puzzle: the middle button moves the one enabled field across the room", "[io][scenario]") {
-  const Scenario s = load_scenario(examples_dir + "/puzzle.json");
+  const Scenario s = load_scenario(test::examples_dir() + "/puzzle.json");
   CHECK(s.tables.size() == 3);
   REQUIRE(s.buttons.size() == 1);
   REQUIRE(s.wiring.size() == 1);
@@ -141,7 +141,7 @@ TEST_CASE("puzzle: the middle button moves the one enabled field across the room
 }
 
 TEST_CASE("derived geometry: object world pose and table top", "[io][scenario]") {
-  const Scenario s = load_scenario(examples_dir + "/blocks.json");
+  const Scenario s = load_scenario(test::examples_dir() + "/blocks.json");
   const Isometry3 T = object_world_pose(s, *s.find_object("blue_1"));
   CHECK(T.translation().x() == Approx(1.45));
   CHECK(T.translation().y() == Approx(0.2));
@@ -215,7 +215,7 @@ TEST_CASE("a URDF model path is resolved against the scenario's folder", "[io][s
 
 TEST_CASE("write_scenario round-trips and is deterministic", "[io][scenario]") {
   for (const char* name : {"blocks", "swap", "puzzle"}) {
-    const Scenario s = load_scenario(examples_dir + "/" + name + ".json");
+    const Scenario s = load_scenario(test::examples_dir() + "/" + name + ".json");
     const std::string a = write_scenario(s);
     const Scenario t = parse_scenario(a, "again");
     CHECK(write_scenario(t) == a);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "htamp/kinematics/kinematics.hpp"
+#include "htamp/kinematics/urdf.hpp"
 #include "kinematics/fd_check.hpp"
 
 using namespace htamp;

@@ -17,6 +17,7 @@
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/io/scenario.hpp"
+#include "instances.hpp"
 #include "htamp/task/task.hpp"
 #include "htamp/walking/route_planner.hpp"
 #include "htamp/walking/walking_volume.hpp"

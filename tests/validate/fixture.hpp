@@ -12,6 +12,7 @@
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
+#include "instances.hpp"
 #include "htamp/robots/drchubo/arm_ik.hpp"
 #include "htamp/robots/drchubo/leg_ik.hpp"
 #include "htamp/robots/drchubo/limb_chain.hpp"

@@ -3,6 +3,7 @@
 
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/collision/robot_geometry.hpp"
+#include "htamp/collision/urdf.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/walking/walking_volume.hpp"
 

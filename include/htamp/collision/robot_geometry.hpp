@@ -1,6 +1,6 @@
 #pragma once
-// Robot link geometry from a URDF's <collision> elements, mapped onto a kin::Model's frames by
-// link name (every URDF link is a frame of its name there), and the default allowed-collision set.
+// The default allowed-collision set of a robot's link geometry. Reading the geometry from a URDF's
+// <collision> elements is collision/urdf.hpp (urdfdom, the htamp::urdf component).
 //
 // Default allowed pairs: frames whose bodies are the same or joined by one moving joint (this
 // covers URDF-adjacent links, also across fixed joints, which kin merges into one body).
@@ -9,11 +9,8 @@
 // robot is known to be free in (coarse link boxes may touch at joint housings) when the
 // geometry is too coarse for that pose; docs/collision.md says more.
 
-#include <urdf_parser/urdf_parser.h>
-
-#include <fstream>
+#include <algorithm>
 #include <span>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,55 +21,6 @@
 #include "htamp/kinematics/model.hpp"
 
 namespace htamp::collision {
-
-/// Shapes of every <collision> of every link: boxes, cylinders and spheres; each on the frame
-/// `frame_of(link_name)` (a callable string -> Index). Meshes are skipped and their link names
-/// appended to `skipped` when given. Adjacent URDF links (parent and child of one joint) are
-/// allowed to touch.
-template <class FrameOf>
-RobotGeometry robot_geometry_from_urdf(const urdf::ModelInterface& urdf, FrameOf&& frame_of,
-                                       std::vector<std::string>* skipped = nullptr) {
-  RobotGeometry g;
-  for (const auto& [name, link] : urdf.links_) {
-    if (!link) continue;
-    int k = 0;
-    for (const urdf::CollisionSharedPtr& c : link->collision_array) {
-      if (!c || !c->geometry) continue;
-      Shape shape;
-      switch (c->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-          shape = Box{Vector3(b.dim.x, b.dim.y, b.dim.z)};
-          break;
-        }
-        case urdf::Geometry::SPHERE:
-          shape = Sphere{static_cast<const urdf::Sphere&>(*c->geometry).radius};
-          break;
-        case urdf::Geometry::CYLINDER: {
-          const auto& y = static_cast<const urdf::Cylinder&>(*c->geometry);
-          shape = Cylinder{y.radius, y.length};
-          break;
-        }
-        default:
-          if (skipped) skipped->push_back(name);
-          continue;
-      }
-      HTAMP_CHECK(is_valid(shape), "robot_geometry_from_urdf: link '" + name +
-                                       "' has a collision shape with a size <= 0");
-      const urdf::Pose& o = c->origin;
-      Isometry3 T = Isometry3::Identity();
-      T.linear() = Quaternion(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z)
-                       .normalized().toRotationMatrix();
-      T.translation() = Vector3(o.position.x, o.position.y, o.position.z);
-      g.links.push_back({static_cast<Index>(frame_of(name)), shape, T,
-                         k == 0 ? name : name + "#" + std::to_string(k)});
-      ++k;
-    }
-  }
-  for (const auto& [jname, joint] : urdf.joints_)
-    if (joint) g.allowed.allow(frame_of(joint->parent_link_name), frame_of(joint->child_link_name));
-  return g;
-}
 
 /// Allows every pair of the geometry's frames whose bodies (kin joints) are equal or
 /// parent and child.
@@ -110,23 +58,6 @@ inline std::size_t allow_pairs_colliding_at(RobotGeometry& g,
       }
     }
   return added;
-}
-
-/// Reads `urdf_path` and builds the link geometry on `model`'s frames (link names), with links
-/// adjacent in the URDF and in the kinematic tree allowed to touch. Throws htamp::Error when the
-/// file cannot be read or parsed, or a link with geometry has no frame in `model`.
-inline RobotGeometry load_robot_geometry(const std::string& urdf_path, const kin::Model& model,
-                                         std::vector<std::string>* skipped = nullptr) {
-  std::ifstream in(urdf_path, std::ios::binary);
-  HTAMP_CHECK(static_cast<bool>(in), "load_robot_geometry: cannot open '" + urdf_path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(ss.str());
-  HTAMP_CHECK(urdf != nullptr, "load_robot_geometry: '" + urdf_path + "' is not a valid URDF");
-  RobotGeometry g = robot_geometry_from_urdf(
-      *urdf, [&model](const std::string& link) { return model.frame_id(link); }, skipped);
-  allow_adjacent_bodies(g, model);
-  return g;
 }
 
 }  // namespace htamp::collision

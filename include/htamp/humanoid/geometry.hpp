@@ -78,8 +78,8 @@ struct GeometryParams {
   /// only while the palm is within this of the grasp (m): the validator's contact reach less 1 cm.
   double contact_reach = 0.09;
   bool trace = false;                      ///< print each seed's stance, IK, approach and standing outcome to stderr
-  /// Grasp seeds for Algorithm 2 in place of the robot's generated ones (ik::SeedStore::load reads
-  /// a file of them, ik::check_seeds_against checks it fits the model). Null: the robot's.
+  /// Grasp seeds for Algorithm 2 in place of the robot's generated ones (io::load_seeds reads
+  /// a file of them, io::check_seeds_against checks it fits the model). Null: the robot's.
   std::shared_ptr<const ik::SeedStore> seeds;
 };
 

@@ -8,6 +8,7 @@
 
 #include "htamp/humanoid/records.hpp"
 #include "htamp/io/plan.hpp"
+#include "htamp/kinematics/floating_base.hpp"
 #include "htamp/kinematics/model.hpp"
 #include "htamp/walking/walking_volume.hpp"
 
@@ -42,7 +43,7 @@ inline std::vector<io::BodyConfiguration> body_configurations(const kin::Model& 
   for (std::size_t k = 0; k < t.size(); ++k) {
     const VectorX& q = t[reversed ? t.size() - 1 - k : k].q;
     io::BodyConfiguration c;
-    c.base = {q[0], q[1], q[2], q[6], q[3], q[4], q[5]};
+    c.base = kin::base_xyz_wxyz(q);
     for (const auto& j : model.joints())
       if (j.idx_q >= 7 && j.nq == 1) c.joints.push_back(q[j.idx_q]);
     out.push_back(std::move(c));

@@ -30,6 +30,7 @@
 #include "htamp/io/plan.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/kinematics/algorithms.hpp"
+#include "htamp/kinematics/floating_base.hpp"
 #include "htamp/kinematics/model.hpp"
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/walking/footsteps.hpp"
@@ -366,7 +367,7 @@ class PlanChecker {
     // from and every walk is made in.
     VectorX q = o_.start_posture ? *o_.start_posture : humanoid_.walk_ready_q;
     HTAMP_CHECK(q.size() == model_.nq(), "validate_plan: start_posture has the wrong size");
-    set_base(q, robot_.to_isometry() * base_of(q));
+    kin::set_base_placement(q, robot_.to_isometry() * kin::base_placement(q));
     previous_ = Previous{q, robot_, "the start (walk-ready)"};
   }
 
@@ -407,20 +408,9 @@ class PlanChecker {
   }
 
   // ---- configurations ------------------------------------------------------------------------
-  static Isometry3 base_of(const VectorX& q) {
-    Isometry3 T = Isometry3::Identity();
-    T.linear() = Quaternion(q[6], q[3], q[4], q[5]).normalized().toRotationMatrix();
-    T.translation() = q.head<3>();
-    return T;
-  }
-  static void set_base(VectorX& q, const Isometry3& T) {
-    const Quaternion Q(T.linear());
-    q.head<3>() = T.translation();
-    q[3] = Q.x(), q[4] = Q.y(), q[5] = Q.z(), q[6] = Q.w();
-  }
   VectorX configuration(const io::BodyConfiguration& c) const {
     VectorX q = VectorX::Zero(model_.nq());
-    set_base(q, iso7(c.base));
+    kin::set_base_placement(q, iso7(c.base));
     for (std::size_t k = 0; k < column_q_.size() && k < c.joints.size(); ++k)
       if (column_q_[k] >= 0) q[column_q_[k]] = c.joints[k];
     return q;
@@ -550,8 +540,8 @@ class PlanChecker {
     Index wj = -1;
     for (Index i = 7; i < model_.nq(); ++i)
       if (std::abs(q[i] - pr.q[i]) > dj) dj = std::abs(q[i] - pr.q[i]), wj = i;
-    const Isometry3 a = pr.stance.to_isometry().inverse() * base_of(pr.q);
-    const Isometry3 b = stance.to_isometry().inverse() * base_of(q);
+    const Isometry3 a = pr.stance.to_isometry().inverse() * kin::base_placement(pr.q);
+    const Isometry3 b = stance.to_isometry().inverse() * kin::base_placement(q);
     const PoseDistance d = pose_distance(a, b);
     const std::string across = moved_since_previous_ ? " (across the walk: the posture must not change)" : "";
     if (dj > o_.max_joint_step)

@@ -19,6 +19,7 @@
 #include "htamp/core/types.hpp"
 #include "htamp/kinematics/concepts.hpp"
 #include "htamp/kinematics/data.hpp"
+#include "htamp/kinematics/floating_base.hpp"
 #include "htamp/kinematics/model.hpp"
 
 namespace htamp::kin {
@@ -49,10 +50,6 @@ inline Vector3 quat_log(Quaternion d) {
   return (2.0 * std::atan2(s, d.w()) / s) * u;
 }
 
-inline Quaternion base_quaternion(const Eigen::Ref<const VectorX>& q) {
-  return Quaternion(q[6], q[3], q[4], q[5]);  // Eigen's constructor order is (w, x, y, z)
-}
-
 }  // namespace detail
 
 /// Forward kinematics: the world pose of every joint and named frame at configuration q.
@@ -63,7 +60,7 @@ inline void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<
   const std::vector<Joint>& joints = model.joints();
   Isometry3& root = data.world_T_joint[0];
   if (joints[0].type == JointType::Floating) {
-    root.linear() = detail::base_quaternion(q).normalized().toRotationMatrix();
+    root.linear() = base_quaternion(q).normalized().toRotationMatrix();
     root.translation() = q.head<3>();
   } else {
     root.setIdentity();
@@ -229,7 +226,7 @@ inline void integrate(const Model& model, const Eigen::Ref<const VectorX>& q, co
   HTAMP_ASSERT(q.size() == model.nq() && v.size() == model.nv() && q_out.size() == model.nq());
   Index iq = 0, iv = 0;
   if (model.has_floating_base()) {
-    const Quaternion r = (detail::quat_exp(v.segment<3>(3)) * detail::base_quaternion(q)).normalized();
+    const Quaternion r = (detail::quat_exp(v.segment<3>(3)) * base_quaternion(q)).normalized();
     q_out.head<3>() = q.head<3>() + v.head<3>();
     q_out[3] = r.x();
     q_out[4] = r.y();
@@ -254,7 +251,7 @@ inline void difference(const Model& model, const Eigen::Ref<const VectorX>& q0, 
   HTAMP_ASSERT(q0.size() == model.nq() && q1.size() == model.nq() && v_out.size() == model.nv());
   Index iq = 0, iv = 0;
   if (model.has_floating_base()) {
-    const Quaternion r0 = detail::base_quaternion(q0).normalized(), r1 = detail::base_quaternion(q1).normalized();
+    const Quaternion r0 = base_quaternion(q0).normalized(), r1 = base_quaternion(q1).normalized();
     v_out.head<3>() = q1.head<3>() - q0.head<3>();
     v_out.segment<3>(3) = detail::quat_log(r1 * r0.conjugate());
     iq = 7;

@@ -274,57 +274,14 @@ class RoutePlanner {
   void finish(RouteResult& st, Rng& rng, const StopCondition& stop) {
     Impl& m = *impl_;
     st.removed_vertices += plan::reduce_vertices(m.space, m.validator, m.path);
-    st.shortcuts = shortcut(rng, stop);
+    // Shortcuts stop only when cancelled, never on the clock: a seeded route repeats exactly. The
+    // planner's own scratch (m.cum) keeps them allocation-free once it has its capacity.
+    StopCondition cancel_only;
+    if (stop.cancel_flag()) cancel_only.set_cancel_flag(stop.cancel_flag());
+    st.shortcuts = plan::shortcut_path(m.space, m.validator, m.path, rng, params_.shortcut_attempts, cancel_only, m.cum);
     st.removed_vertices += plan::reduce_vertices(m.space, m.validator, m.path);
     if (!plan::check_path(m.space, m.validator, m.path)) st.status = RouteStatus::RecheckFailed;
     st.length = plan::path_length(m.space, m.path);
-  }
-
-  // Random shortcuts as plan::shortcut_path, on the planner's own buffers (no allocation once the
-  // buffers have their capacity).
-  std::size_t shortcut(Rng& rng, const StopCondition& stop) {
-    Impl& m = *impl_;
-    std::vector<Pose2>& path = m.path;
-    std::size_t taken = 0;
-    Pose2 a{}, b{};
-    for (std::size_t k = 0; k < params_.shortcut_attempts && path.size() >= 3 && !stop.cancelled(); ++k) {
-      m.cum.assign(1, 0.0);
-      for (std::size_t i = 1; i < path.size(); ++i)
-        m.cum.push_back(m.cum.back() + m.space.distance(path[i - 1], path[i]));
-      const double total = m.cum.back();
-      if (!(total > 0)) break;
-      double s1 = uniform(rng, 0.0, total), s2 = uniform(rng, 0.0, total);
-      if (s1 > s2) std::swap(s1, s2);
-      const auto edge_of = [&](double s) {
-        const auto it = std::upper_bound(m.cum.begin(), m.cum.end(), s);
-        return std::min<std::size_t>(static_cast<std::size_t>(it - m.cum.begin()) - 1, path.size() - 2);
-      };
-      const std::size_t i = edge_of(s1), j = edge_of(s2);
-      if (i == j) continue;
-      const double li = m.cum[i + 1] - m.cum[i], lj = m.cum[j + 1] - m.cum[j];
-      m.space.interpolate(path[i], path[i + 1], li > 0 ? (s1 - m.cum[i]) / li : 0.0, a);
-      m.space.interpolate(path[j], path[j + 1], lj > 0 ? (s2 - m.cum[j]) / lj : 0.0, b);
-      const double before = m.cum[j + 1] - m.cum[i];
-      const double after = m.space.distance(path[i], a) + m.space.distance(a, b) +
-                           m.space.distance(b, path[j + 1]);
-      if (!(after < before - 1e-12 * std::max(1.0, before))) continue;
-      if (!m.validator.check_motion(path[i], a) || !m.validator.check_motion(a, b) ||
-          !m.validator.check_motion(b, path[j + 1]))
-        continue;
-      // path[0..i], a, b, path[j+1..]: j - i >= 1 states are replaced by two.
-      const std::size_t removed = j - i;
-      if (removed == 1) {
-        path.insert(path.begin() + static_cast<std::ptrdiff_t>(i + 1), a);
-        path[i + 2] = b;
-      } else {
-        path[i + 1] = a;
-        path[i + 2] = b;
-        path.erase(path.begin() + static_cast<std::ptrdiff_t>(i + 3),
-                   path.begin() + static_cast<std::ptrdiff_t>(j + 1));
-      }
-      ++taken;
-    }
-    return taken;
   }
 
   RouteParams params_;

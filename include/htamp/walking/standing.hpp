@@ -39,6 +39,7 @@
 #include "htamp/ik/analytic_limb_ik.hpp"
 #include "htamp/ik/stance_check.hpp"
 #include "htamp/kinematics/algorithms.hpp"
+#include "htamp/kinematics/floating_base.hpp"
 #include "htamp/kinematics/model.hpp"
 #include "htamp/planning/motion_validator.hpp"
 #include "htamp/planning/rrt/rrt_connect.hpp"
@@ -256,7 +257,7 @@ class StandingPlanner {
         return fail(r, StandingStatus::SolesDiffer, "goal soles differ from the start's: " + rep.describe());
     }
     if (!valid(q_to)) return fail(r, StandingStatus::InvalidGoal, "goal: " + why(q_to));
-    pelvis_R0_ = kin::detail::base_quaternion(q_from).normalized();
+    pelvis_R0_ = kin::base_quaternion(q_from).normalized();
     template_ = q_from;
     to_state(q_from, sa_);
     to_state(q_to, sb_);
@@ -312,8 +313,8 @@ class StandingPlanner {
   Step step_between(const Eigen::Ref<const VectorX>& a, const Eigen::Ref<const VectorX>& b) const {
     Step s;
     s.pelvis = (b.head<3>() - a.head<3>()).norm();
-    s.pelvis_angle = kin::detail::base_quaternion(a).normalized().angularDistance(
-        kin::detail::base_quaternion(b).normalized());
+    s.pelvis_angle = kin::base_quaternion(a).normalized().angularDistance(
+        kin::base_quaternion(b).normalized());
     s.joint = (b.tail(model_->nq() - 7) - a.tail(model_->nq() - 7)).cwiseAbs().maxCoeff();
     return s;
   }
@@ -346,7 +347,7 @@ class StandingPlanner {
     for (std::size_t i = 0; i < upper_.size(); ++i) s[static_cast<Index>(i)] = q[upper_[i]];
     const Index o = static_cast<Index>(upper_.size());
     s.segment<3>(o) = pelvis_scale_ * q.head<3>();
-    const Quaternion d = kin::detail::base_quaternion(q).normalized() * pelvis_R0_.conjugate();
+    const Quaternion d = kin::base_quaternion(q).normalized() * pelvis_R0_.conjugate();
     const Eigen::AngleAxisd aa(d);
     s.segment<3>(o + 3) = aa.axis() * aa.angle();
   }

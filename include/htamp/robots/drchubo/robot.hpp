@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "htamp/collision/robot_geometry.hpp"
+#include "htamp/collision/urdf.hpp"
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/constraints/support_polygon.hpp"
 #include "htamp/constraints/tsr.hpp"
@@ -207,10 +208,7 @@ struct Robot {
   /// `q`'s joints with its root placed so that the walking base is at `base`.
   VectorX at_base(const Pose2& base, const VectorX& q) const {
     VectorX out = q;
-    const Isometry3 T = base.to_isometry() * base_T_pelvis;
-    out.head<3>() = T.translation();
-    const Quaternion r(T.linear());
-    out.segment<4>(3) << r.x(), r.y(), r.z(), r.w();
+    kin::set_base_placement(out, base.to_isometry() * base_T_pelvis);
     return out;
   }
   /// The walk-ready configuration standing at `base` (h8).
