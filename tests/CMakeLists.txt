@@ -20,7 +20,7 @@ add_library(htamp_test_pch OBJECT support/pch.cpp)
 target_link_libraries(htamp_test_pch PRIVATE htamp_catch_main)
 target_precompile_headers(htamp_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <catch2/catch.hpp>)
 # Folders whose files define the same helper names, kept as one unit per file.
-set(HTAMP_TEST_NO_UNITY fuzz walking)
+set(HTAMP_TEST_NO_UNITY fuzz)
 
 # Folders a build leaves out (scripts/test: the sanitizer build skips parallel/, which ThreadSanitizer
 # runs, and fuzz/, whose bodies the libFuzzer stage runs under the same sanitizers).
@@ -107,6 +107,17 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenarios
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_and_validate.cmake)
     set_tests_properties(cli/plan_and_validate_${scenario}_${strategy} PROPERTIES TIMEOUT 300)
+  endforeach()
+  # Deferred routes on swap and puzzle: the search solves with straight-line stand-ins, and the route
+  # planned afterwards for a step that walks through a force field's room has no path (as in the
+  # paper, where the deferred strategy failed these two scenarios): exit 1, that reason given.
+  foreach(scenario swap puzzle)
+    add_test(NAME cli/deferred_reason_${scenario}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan>
+                     "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/${scenario}.json;--strategy;deferred;--seed;1"
+                     -DEXPECT=1 "-DMATCH=not solved: infeasible: deferred route of action [0-9]+ has no path"
+                     -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
+    set_tests_properties(cli/deferred_reason_${scenario} PROPERTIES TIMEOUT 300)
   endforeach()
   # A URDF variant of the DRC-HUBO planned and validated; its grasp seeds saved and read back.
   add_test(NAME cli/urdf_variant_and_seed_file

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <variant>
+
 #include <atomic>
 
 #include "htamp/backends/fcl/backend.hpp"
@@ -27,7 +29,22 @@ TEST_CASE("blocks: plan with a fixed seed, and the validator accepts the plan", 
   INFO("reason: " << out.plan.reason);
   REQUIRE(out.solved());
   CHECK(out.plan.stats.plan_length == out.plan.actions.size());
-  CHECK(out.plan.actions.size() >= 8);  // two blue blocks moved, at least one red out of the way
+  // blue_1 stands in a cross of red blocks that no hand gets past: some red block is picked and
+  // placed before blue_1 is picked.
+  std::ptrdiff_t first_red_place = -1, blue_1_pick = -1;
+  for (std::size_t i = 0; i < out.plan.actions.size(); ++i) {
+    if (const auto* pl = std::get_if<io::PlaceAction>(&out.plan.actions[i]);
+        pl && pl->object.rfind("red_", 0) == 0 && first_red_place < 0)
+      first_red_place = static_cast<std::ptrdiff_t>(i);
+    if (const auto* pk = std::get_if<io::PickAction>(&out.plan.actions[i]); pk && pk->object == "blue_1" && blue_1_pick < 0)
+      blue_1_pick = static_cast<std::ptrdiff_t>(i);
+  }
+  CHECK(first_red_place >= 0);
+  CHECK(blue_1_pick > first_red_place);
+  // A pick sampled while one state was evaluated was proposed again from a later state (the
+  // reuse that coupling the standing trajectories to Pick is for, paper section III).
+  REQUIRE(out.search.by_template.size() > humanoid::pick_template);
+  CHECK(out.search.by_template[humanoid::pick_template].reused > 0);
   // Through the file format, as htamp-validate reads it.
   const io::Plan reread = io::parse_plan(io::write_plan(out.plan), "blocks plan");
   const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, reread);

@@ -180,17 +180,39 @@ TEST_CASE("Cancel hook, time budget and progress callback", "[task][hbf][control
 }
 
 TEST_CASE("Sampled actions are reused across states, not resampled", "[task][hbf][reuse]") {
-  // Blocks-world samplers enumerate their achievers once: every action in the plan was sampled once
-  // and found again from later states through the shared graph.
+  // Blocks-world samplers enumerate their achievers once: the actions sampled while one state was
+  // evaluated are offered again as successors of later states, through the shared graph.
   const auto w = toy::BlocksWorld::reverse_tower(4);
   HbfParams params;
   params.helpful_macros = false;  // one action per step: many evaluations share the graph
   htamp::Rng rng(1);
   const auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
   require_valid(w, r);
-  std::size_t produced = 0;
-  for (const auto& t : r.stats.by_template) produced += t.produced;
-  CHECK(produced == r.stats.graph_actions + r.stats.duplicate_samples);
+  // Successors proposed from a later state through actions sampled for an earlier one.
+  std::size_t reused = 0;
+  for (const auto& t : r.stats.by_template) reused += t.reused;
   CHECK(r.stats.evaluations > 1);
+  CHECK(reused > 0);
   CHECK(r.stats.test_evaluations == 0);  // no tests in the blocks world
+}
+
+TEST_CASE("Helpful macros carry the search several actions per step", "[task][hbf][macros]") {
+  // Every step of a plan is a transition out of a state the search expanded. With macros, one
+  // expansion's successor may be a chain of relaxed-plan actions, so the plan grows longer than
+  // the expansions that found it; without them it cannot.
+  const auto w = toy::BlocksWorld::reverse_tower(6);
+  HbfParams params;
+  params.search = SearchControl::EnforcedHillClimbing;
+  htamp::Rng rng(1);
+  params.helpful_macros = true;
+  const auto with = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
+  require_valid(w, with);
+  CHECK(with.stats.macros > 0);
+  CHECK(with.plan.size() > with.stats.expansions);
+  params.helpful_macros = false;
+  htamp::Rng rng2(1);
+  const auto without = plan_hbf(w, params, rng2, htamp::StopCondition::after_iterations(5000));
+  require_valid(w, without);
+  CHECK(without.stats.macros == 0);
+  CHECK(without.plan.size() <= without.stats.expansions);
 }

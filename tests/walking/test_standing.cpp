@@ -20,7 +20,7 @@ const walking_test::Robot& robot() {
   return r;
 }
 
-Isometry3 at(double x, double y, double z) {
+Isometry3 placed_at(double x, double y, double z) {
   Isometry3 T = Isometry3::Identity();
   T.translation() = Vector3(x, y, z);
   return T;
@@ -73,7 +73,7 @@ void require_valid_trajectory(const B& checker, const StandingResult& res, const
 template <class B>
 void add_table(B& b) {
   // Near edge 0.45 m ahead of the base, top at 0.72 m (below the walk-ready hands).
-  b.add_object("table", col::Box{Vector3(0.8, 1.2, 0.72)}, at(0.85, 0.0, 0.36));
+  b.add_object("table", col::Box{Vector3(0.8, 1.2, 0.72)}, placed_at(0.85, 0.0, 0.36));
 }
 
 // The bench stance standing with its walking base at `base` (the DRC-HUBO's stance width).
@@ -109,7 +109,7 @@ TEST_CASE("walk_ready_at puts the soles exactly at the given poses, balanced", "
     CHECK((q->tail(r.model.nq() - 7) - r.walk_ready.tail(r.model.nq() - 7)).cwiseAbs().maxCoeff() < 0.05);
   }
   // Soles too far apart for the legs: refused.
-  CHECK_FALSE(walk_ready_at(r.model, r.legs, r.walk_ready, at(0, 0.6, 0), at(0, -0.6, 0)));
+  CHECK_FALSE(walk_ready_at(r.model, r.legs, r.walk_ready, placed_at(0, 0.6, 0), placed_at(0, -0.6, 0)));
 }
 
 TEMPLATE_TEST_CASE("standing trajectories to a grasp and back keep the feet, balance and limits",
@@ -166,7 +166,7 @@ TEST_CASE("standing planner refuses bad ends and falls back to the constrained R
     CHECK(planner.plan(r.walk_ready, *moved, StopCondition::after_seconds(5), rng).status == StandingStatus::SolesDiffer);
   }
   SECTION("a start in collision") {
-    b.add_object("post", col::Box{Vector3(0.1, 0.1, 2.0)}, at(0.0, 0.0, 1.0));  // through the pelvis
+    b.add_object("post", col::Box{Vector3(0.1, 0.1, 2.0)}, placed_at(0.0, 0.0, 1.0));  // through the pelvis
     const auto res = planner.plan(r.walk_ready, *q_grasp, StopCondition::after_seconds(5), rng);
     CHECK(res.status == StandingStatus::InvalidStart);
     CHECK(res.path.empty());

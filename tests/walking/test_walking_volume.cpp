@@ -6,6 +6,7 @@
 #include "htamp/collision/urdf.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/walking/walking_volume.hpp"
+#include "support/drchubo.hpp"
 
 using namespace htamp;
 using namespace htamp::walking;
@@ -57,6 +58,32 @@ TEST_CASE("the walking volume covers the walk-ready body and the gait's reach", 
   CHECK(vl.body.box.size.x() == Approx(0.754).margin(0.01));
   CHECK(vl.body.box.size.y() == Approx(0.842).margin(0.01));
   CHECK(vl.derivation.forward_sway > 0.03);
+}
+
+// The volume the planner walks in: HumanoidGeometry derives it with derive_walking_volume(robot),
+// from the robot's own walk-ready posture (not the bench stance above) and step limits.
+TEST_CASE("the planner's walking volume covers the robot's walk-ready body, from the floor up", "[walking][volume]") {
+  const drchubo::Robot& robot = test::drchubo_robot();
+  const WalkingVolume v = derive_walking_volume(robot);
+  const Vector3 size = v.body.box.size;
+  INFO("volume " << size.transpose() << " centre " << v.body.base_T_shape.translation().transpose());
+  const double bottom = v.body.base_T_shape.translation().z() - 0.5 * size.z();
+  CHECK(bottom <= 0.0);
+  CHECK(bottom > -0.005);
+  CHECK(size.y() > size.x());  // wider than deep
+  // walk_ready_q stands with its walking base at the origin: every link shape lies in the box.
+  kin::Data data(robot.model);
+  kin::forward_kinematics(robot.model, data, robot.walk_ready_q);
+  const Isometry3 box_T_world = WalkingVolume::world_T(Pose2{}, v.body).inverse();
+  for (const collision::LinkGeometry& l : robot.geometry.links) {
+    const auto placed = collision::place(l.shape, data.world_T_frame[static_cast<std::size_t>(l.frame)] * l.frame_T_shape);
+    const Vector3 lo = box_T_world * placed.aabb.lo, hi = box_T_world * placed.aabb.hi;
+    INFO(l.name);
+    CHECK((lo.array().abs() <= 0.5 * size.array() + 1e-6).all());
+    CHECK((hi.array().abs() <= 0.5 * size.array() + 1e-6).all());
+  }
+  // Its steps are the robot's: the gait's forward reach is half the robot's longest step.
+  CHECK(v.derivation.foot_forward == Approx(0.5 * robot.footstep_params().max_forward));
 }
 
 TEST_CASE("holding adds the held object's box", "[walking][volume]") {

@@ -43,6 +43,9 @@ struct SamplerStats {
 struct TemplateStats {
   std::string name;
   std::size_t produced = 0, new_actions = 0;
+  /// Successors proposed through an action of this template that was sampled while an earlier
+  /// state was evaluated: a sampled action reused from another state (the paper's section III).
+  std::size_t reused = 0;
 };
 
 /// The backward reachability graph. Conditions are interned; each keeps its consumers (the actions

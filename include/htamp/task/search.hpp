@@ -231,6 +231,8 @@ class HbfSearch {
   Evaluation evaluate(const State& s, std::size_t previous_expansions) {
     ++stats_.evaluations;
     const RelaxedResult r = grow_backward_graph(s, previous_expansions);
+    const std::size_t this_evaluation = stats_.evaluations;
+    sampled_in_.resize(graph_.actions().size(), this_evaluation);  // the actions just sampled
     Evaluation ev;
     ev.h = r.goal_reachable ? r.value(params_.heuristic) : infinity;
     ev.can_produce = graph_.can_produce(s);
@@ -280,6 +282,14 @@ class HbfSearch {
     if (!params_.helpful_only)
       for (ActionId a : r.applicable)
         if (!is_helpful[a]) ev.successors.push_back({{a}, apply(actions[a], s), 2});
+    // Reuse: successors through actions sampled while an earlier state was evaluated.
+    for (const Successor& succ : ev.successors)
+      for (ActionId a : succ.via)
+        if (sampled_in_[a] < this_evaluation) {
+          const TemplateId t = actions[a].template_id;
+          if (reused_.size() <= t) reused_.resize(t + 1, 0);
+          ++reused_[t];
+        }
     return ev;
   }
 
@@ -414,6 +424,8 @@ class HbfSearch {
     stats_.test_cache_hits = problem_.test_stats().cache_hits;
     stats_.by_sampler = graph_.sampler_stats();
     stats_.by_template = graph_.template_stats();
+    for (std::size_t t = 0; t < stats_.by_template.size() && t < reused_.size(); ++t)
+      stats_.by_template[t].reused = reused_[t];
     stats_.duplicate_samples = graph_.duplicate_samples();
     stats_.samples_produced = 0;
     stats_.sampler_failures = 0;
@@ -462,6 +474,8 @@ class HbfSearch {
   const StopCondition& stop_;
   HbfProgressCallback progress_;
   HbfStats stats_;
+  std::vector<std::size_t> sampled_in_;  // per graph action: the evaluation that sampled it
+  std::vector<std::size_t> reused_;      // per template: TemplateStats::reused
   Clock::time_point t0_ = Clock::now();
   std::vector<Node> nodes_;
   std::size_t round_robin_ = 0;
