@@ -32,23 +32,27 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-int run_checked(io::Scenario scenario, int argc, char** argv);
 template <class Robot>
 int plan_and_check(const Robot& robot, const io::Scenario& scenario, const humanoid::PlannerOptions& options,
-                   const std::filesystem::path& out_dir);
+                   const std::filesystem::path& out_dir) {
 
-}  // namespace
-
-int run(io::Scenario scenario, int argc, char** argv) {
-  try {
-    return run_checked(std::move(scenario), argc, argv);
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-    return 2;
-  }
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, scenario, options);
+  std::printf("%s: %s in %.2f s, %zu actions, %zu footsteps (%.1f ms)\n", scenario.name.c_str(),
+              out.solved() ? "solved" : ("not solved (" + out.plan.reason + ")").c_str(),
+              out.plan.stats.planning_time_s, out.plan.actions.size(), out.plan.footsteps.size(),
+              1000.0 * out.plan.stats.footstep_time_s);
+  if (!out.solved()) return 1;
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(
+      robot, scenario, out.plan, {}, backends::FclBackend({backends::FclPairPolicy::FclOnly}));
+  std::printf("%s: the validator checked %zu configurations, %zu route poses, %zu footsteps: %s\n",
+              scenario.name.c_str(), report.configurations, report.route_poses, report.footsteps,
+              report.valid() ? "valid" : "INVALID");
+  for (const auto& v : report.violations) std::printf("  %s\n", v.describe().c_str());
+  std::filesystem::create_directories(out_dir);
+  write_file(out_dir / (scenario.name + ".plan.json"), io::write_plan(out.plan));
+  write_file(out_dir / (scenario.name + ".svg"), io::render_svg(scenario, out.plan));
+  return report.valid() ? 0 : 1;
 }
-
-namespace {
 
 int run_checked(io::Scenario scenario, int argc, char** argv) {
   const char* name = argv[0];
@@ -91,28 +95,15 @@ int run_checked(io::Scenario scenario, int argc, char** argv) {
   return robots::visit(*robot, [&](const auto& r) { return plan_and_check(r, scenario, options, out_dir); });
 }
 
-template <class Robot>
-int plan_and_check(const Robot& robot, const io::Scenario& scenario, const humanoid::PlannerOptions& options,
-                   const std::filesystem::path& out_dir) {
-
-  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, scenario, options);
-  std::printf("%s: %s in %.2f s, %zu actions, %zu footsteps (%.1f ms)\n", scenario.name.c_str(),
-              out.solved() ? "solved" : ("not solved (" + out.plan.reason + ")").c_str(),
-              out.plan.stats.planning_time_s, out.plan.actions.size(), out.plan.footsteps.size(),
-              1000.0 * out.plan.stats.footstep_time_s);
-  if (!out.solved()) return 1;
-  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(
-      robot, scenario, out.plan, {}, backends::FclBackend({backends::FclPairPolicy::FclOnly}));
-  std::printf("%s: the validator checked %zu configurations, %zu route poses, %zu footsteps: %s\n",
-              scenario.name.c_str(), report.configurations, report.route_poses, report.footsteps,
-              report.valid() ? "valid" : "INVALID");
-  for (const auto& v : report.violations) std::printf("  %s\n", v.describe().c_str());
-  std::filesystem::create_directories(out_dir);
-  write_file(out_dir / (scenario.name + ".plan.json"), io::write_plan(out.plan));
-  write_file(out_dir / (scenario.name + ".svg"), io::render_svg(scenario, out.plan));
-  return report.valid() ? 0 : 1;
-}
-
 }  // namespace
+
+int run(io::Scenario scenario, int argc, char** argv) {
+  try {
+    return run_checked(std::move(scenario), argc, argv);
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+    return 2;
+  }
+}
 
 }  // namespace example
