@@ -8,6 +8,7 @@
 #include "htamp/core/angles.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/random.hpp"
+#include "htamp/core/status.hpp"
 #include "htamp/core/stop.hpp"
 #include "htamp/core/types.hpp"
 

@@ -22,7 +22,7 @@ TEST_CASE("dls_step equals (J^T J + lambda I)^-1 J^T dx", "[ik][dls]") {
   VectorX dx(4);
   for (Index i = 0; i < 4; ++i) dx[i] = normal(rng);
   ik::DlsParams p{0.05, 0.7, 1e-9};
-  ik::DlsLevelWorkspace ws(4, 9);
+  ik::DlsWorkspace ws(4);
   VectorX dq(9);
   ik::dls_step(J, dx, p, ws, dq);
   const MatrixX A = J.transpose() * J + p.damping * MatrixX::Identity(9, 9);

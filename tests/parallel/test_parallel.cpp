@@ -111,7 +111,7 @@ void furnish(backends::FclBackend& b) {
 const walking::RoomBounds room{0, 8, 0, 5};
 
 struct Routes {
-  std::vector<walking::RouteStatus> status;
+  std::vector<Status> status;
   std::vector<std::vector<Pose2>> routes;
 };
 
@@ -166,7 +166,7 @@ TEST_CASE("route planners with the FCL backend in 3 threads plan the same routes
   REQUIRE(alone.status.size() == 7);
   for (std::size_t k = 0; k < alone.status.size(); ++k) {
     INFO("route " << k);
-    REQUIRE(alone.status[k] == walking::RouteStatus::Solved);
+    REQUIRE(alone.status[k] == Status::Solved);
     CHECK(alone.routes[k].size() >= 2);
   }
 

@@ -84,24 +84,25 @@ TEST_CASE("an impossible query ends at the stop condition with no path", "[plann
   const toy::Point::State from(1, 1), to(9, 5);
   REQUIRE(validator.is_valid(to));
   CHECK_FALSE(planner.plan(from, to, StopCondition::after_iterations(3000), rng));
-  CHECK(planner.last_result().status == PlanStatus::Stopped);
+  CHECK(planner.last_result().status == Status::Stopped);
   CHECK(planner.last_result().iterations == 3000);
 
   // Cancelled before it starts: no iterations at all.
   std::atomic<bool> cancel{true};
   CHECK_FALSE(planner.plan(from, to, StopCondition().set_cancel_flag(&cancel), rng));
   CHECK(planner.last_result().iterations == 0);
+  CHECK(planner.last_result().status == Status::Cancelled);
   // A time limit that has already passed stops it too.
   CHECK_FALSE(planner.plan(from, to, StopCondition::after_seconds(0.0), rng));
-  CHECK(planner.last_result().status == PlanStatus::Stopped);
+  CHECK(planner.last_result().status == Status::Stopped);
 
   // Invalid endpoints are reported as such.
   CHECK_FALSE(planner.plan(toy::Point::State(2.5, 1), to, StopCondition::after_iterations(10), rng));
-  CHECK(planner.last_result().status == PlanStatus::InvalidStart);
+  CHECK(planner.last_result().status == Status::InvalidStart);
   CHECK_FALSE(planner.plan(from, toy::Point::State(5, 5), StopCondition::after_iterations(10), rng));
-  CHECK(planner.last_result().status == PlanStatus::InvalidGoal);
+  CHECK(planner.last_result().status == Status::InvalidGoal);
   CHECK_FALSE(planner.plan(from, toy::Point::State(11, 5), StopCondition::after_iterations(10), rng));
-  CHECK(planner.last_result().status == PlanStatus::InvalidGoal);
+  CHECK(planner.last_result().status == Status::InvalidGoal);
 }
 
 TEST_CASE("the same seed gives the same path; kd-tree and linear scan agree", "[planning][rrt]") {

@@ -8,6 +8,7 @@
 #include "task/toy_domains.hpp"
 
 using namespace htamp::task;
+using htamp::Status;
 
 namespace {
 
@@ -15,7 +16,7 @@ namespace {
 /// that the planner's recorded states agree.
 template <class D>
 void require_valid(const D& d, const HbfResult<typename D::Value>& r) {
-  REQUIRE(r.status == HbfStatus::Solved);
+  REQUIRE(r.status == Status::Solved);
   const auto replay = replay_plan(d, r.plan);
   INFO("failed step " << replay.failed_step << " of " << r.plan.size());
   REQUIRE(replay.failed_step == r.plan.size());
@@ -109,14 +110,14 @@ TEST_CASE("Heuristic variants h_add and h_max also solve", "[task][hbf]") {
   }
 }
 
-TEST_CASE("An unsolvable discrete problem ends with NoPlan and its statistics", "[task][hbf][noplan]") {
+TEST_CASE("An unsolvable discrete problem ends with NoSolution and its statistics", "[task][hbf][noplan]") {
   // 0 on 1 and 1 on 0: reachable under the delete relaxation, impossible in fact.
   toy::BlocksWorld w;
   w.init_below = {toy::BlocksWorld::table, toy::BlocksWorld::table, toy::BlocksWorld::table};
   w.goal_below = {1, 0, toy::BlocksWorld::any};
   htamp::Rng rng(1);
   const auto r = plan_hbf(w, HbfParams{}, rng, htamp::StopCondition::after_iterations(100000));
-  CHECK(r.status == HbfStatus::NoPlan);
+  CHECK(r.status == Status::NoSolution);
   CHECK(r.plan.empty());
   CHECK(r.stats.expansions > 1);
   CHECK(r.stats.generated > 1);
@@ -133,7 +134,7 @@ TEST_CASE("An unsolvable continuous problem ends at the budget without a plan", 
   params.samples_per_evaluation = 8;
   htamp::Rng rng(1);
   const auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(150));
-  CHECK(r.status == HbfStatus::Timeout);
+  CHECK(r.status == Status::Stopped);
   CHECK(r.plan.empty());
   CHECK(r.stats.expansions == 150);
   CHECK(r.stats.reexpansions > 0);
@@ -160,11 +161,11 @@ TEST_CASE("Cancel hook, time budget and progress callback", "[task][hbf][control
   std::atomic<bool> cancel{true};
   htamp::Rng rng(1);
   const auto cancelled = plan_hbf(w, HbfParams{}, rng, htamp::StopCondition{}.set_cancel_flag(&cancel));
-  CHECK(cancelled.status == HbfStatus::Cancelled);
+  CHECK(cancelled.status == Status::Cancelled);
   CHECK(cancelled.plan.empty());
 
   const auto timed_out = plan_hbf(w, HbfParams{}, rng, htamp::StopCondition::after_seconds(0.0));
-  CHECK(timed_out.status == HbfStatus::Timeout);
+  CHECK(timed_out.status == Status::Stopped);
 
   HbfParams params;
   params.progress_every = 1;

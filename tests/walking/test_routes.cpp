@@ -160,7 +160,7 @@ TEMPLATE_TEST_CASE("a passage narrower than the volume's width is passed sideway
   SECTION("the same passage is refused to a volume deeper than the gap") {
     RoutePlanner<TestType> fat(b, slab_volume(0.75, 0.9), small);
     const auto rf = fat.plan(from, to, StopCondition::after_iterations(3000), rng, route);
-    CHECK(rf.status == RouteStatus::Stopped);
+    CHECK(rf.status == Status::Stopped);
     CHECK(route.empty());
   }
 }
@@ -173,15 +173,15 @@ TEMPLATE_TEST_CASE("a route through a closed wall is refused at the stop conditi
   Rng rng(3);
   std::vector<Pose2> route;
   const auto r = planner.plan({1.0, 2.5, 0.0}, {7.0, 2.5, 0.0}, StopCondition::after_iterations(2000), rng, route);
-  CHECK(r.status == RouteStatus::Stopped);
+  CHECK(r.status == Status::Stopped);
   CHECK(r.rrt.iterations == 2000);
   CHECK(route.empty());
   const auto s = planner.plan_via_star({1.0, 2.5, 0.0}, {1.0, 2.5, 0.0}, {7.0, 2.5, 0.0},
                                        StopCondition::after_iterations(2000), rng, route);
-  CHECK(s.status == RouteStatus::Stopped);
+  CHECK(s.status == Status::Stopped);
   // An invalid goal is said so.
   CHECK(planner.plan({1.0, 2.5, 0.0}, {4.0, 2.5, 0.0}, StopCondition::after_iterations(10), rng, route).status ==
-        RouteStatus::InvalidGoal);
+        Status::InvalidGoal);
 }
 
 TEMPLATE_TEST_CASE("the star roadmap answers from its edges and keeps routes clear", "[walking][route]",

@@ -163,18 +163,18 @@ TEST_CASE("standing planner refuses bad ends and falls back to the constrained R
   SECTION("a goal on other soles") {
     const auto moved = bench_stance_at(Pose2{0.3, 0, 0});
     REQUIRE(moved);
-    CHECK(planner.plan(r.walk_ready, *moved, StopCondition::after_seconds(5), rng).status == StandingStatus::SolesDiffer);
+    CHECK(planner.plan(r.walk_ready, *moved, StopCondition::after_seconds(5), rng).status == Status::SolesDiffer);
   }
   SECTION("a start in collision") {
     b.add_object("post", col::Box{Vector3(0.1, 0.1, 2.0)}, placed_at(0.0, 0.0, 1.0));  // through the pelvis
     const auto res = planner.plan(r.walk_ready, *q_grasp, StopCondition::after_seconds(5), rng);
-    CHECK(res.status == StandingStatus::InvalidStart);
+    CHECK(res.status == Status::InvalidStart);
     CHECK(res.path.empty());
   }
   SECTION("a goal out of balance") {
     VectorX q = *q_grasp;
     q.head<2>() += Vector2(0.3, 0.0);  // the pelvis far forward: legs cannot, or CoM out
-    CHECK(planner.plan(r.walk_ready, q, StopCondition::after_seconds(5), rng).status != StandingStatus::Solved);
+    CHECK(planner.plan(r.walk_ready, q, StopCondition::after_seconds(5), rng).status != Status::Solved);
   }
   SECTION("the constrained RRT-connect alone gives a valid trajectory") {
     StandingParams rrt_only;

@@ -109,11 +109,11 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   };
   if (!result.solved()) {
     switch (result.status) {
-      case task::HbfStatus::Timeout: {
+      case Status::Stopped: {
         const std::string why = geo.diagnose();
         return fail(why.empty() ? "timeout" : "timeout: " + why);
       }
-      case task::HbfStatus::Cancelled: return fail("cancelled");
+      case Status::Cancelled: return fail("cancelled");
       default: return fail("infeasible: the search space was exhausted");
     }
   }

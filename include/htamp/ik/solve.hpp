@@ -13,7 +13,7 @@
 #include "htamp/config.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/types.hpp"
-#include "htamp/ik/dls.hpp"
+#include "htamp/ik/dls_hierarchy.hpp"
 #include "htamp/ik/tasks.hpp"
 #include "htamp/kinematics/concepts.hpp"
 

@@ -92,7 +92,7 @@ struct WholeBodyIkData {
   Matrix6X J6;
   Matrix3X J3;
   MatrixX J;  // 6 x nv, the masked task Jacobian
-  DlsLevelWorkspace ws6, ws2;
+  DlsWorkspace ws6, ws2;
   VectorX q_prev, dq, col_mask, limb_mask;
   WholeBodyIkStats stats;
 
@@ -101,8 +101,8 @@ struct WholeBodyIkData {
         J6(Matrix6X::Zero(6, model.nv())),
         J3(Matrix3X::Zero(3, model.nv())),
         J(MatrixX::Zero(6, model.nv())),
-        ws6(6, model.nv()),
-        ws2(2, model.nv()),
+        ws6(6),
+        ws2(2),
         q_prev(model.nq()),
         dq(model.nv()),
         col_mask(model.nv()),
@@ -129,7 +129,7 @@ void set_limb_mask(const Limb& ik, Index q_off, Eigen::Ref<VectorX> mask) {
 template <kin::kinematic_model M>
 void dls_apply(const M& model, WholeBodyIkData<M>& d, Eigen::Ref<VectorX> q, Index rows,
                const Eigen::Ref<const VectorX>& dx, const DlsParams& p, double max_step) {
-  DlsLevelWorkspace& ws = rows == 6 ? d.ws6 : d.ws2;
+  DlsWorkspace& ws = rows == 6 ? d.ws6 : d.ws2;
   dls_step(d.J.topRows(rows), dx, p, ws, d.dq);
   const double n = d.dq.norm();
   if (n > max_step) d.dq *= max_step / n;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "htamp/core/random.hpp"
+#include "htamp/core/status.hpp"
 #include "htamp/core/stop.hpp"
 #include "htamp/task/action.hpp"
 #include "htamp/task/domain.hpp"
@@ -30,17 +31,6 @@
 namespace htamp::task {
 
 enum class SearchControl { DeferredBestFirst, EnforcedHillClimbing };
-enum class HbfStatus { Solved, NoPlan, Timeout, Cancelled };
-
-inline const char* to_string(HbfStatus s) {
-  switch (s) {
-    case HbfStatus::Solved: return "Solved";
-    case HbfStatus::NoPlan: return "NoPlan";
-    case HbfStatus::Timeout: return "Timeout";
-    case HbfStatus::Cancelled: return "Cancelled";
-  }
-  return "?";
-}
 
 struct HbfParams {
   SearchControl search = SearchControl::DeferredBestFirst;
@@ -83,14 +73,14 @@ struct HbfStats {
 
 template <class Value>
 struct HbfResult {
-  HbfStatus status = HbfStatus::NoPlan;
+  Status status = Status::NoSolution;
   std::vector<ActionSpec<Value>> plan;   ///< the plan, as template + arguments (replayable)
   std::vector<std::string> plan_names;   ///< the template name of each step
   std::vector<ActionInstance> instances; ///< the plan's interned instances (con, eff)
   std::vector<std::vector<std::optional<Value>>> states;  ///< initial state, then after each step
   HbfStats stats;
 
-  bool solved() const noexcept { return status == HbfStatus::Solved; }
+  bool solved() const noexcept { return status == Status::Solved; }
 };
 
 struct HbfProgress {
@@ -117,7 +107,7 @@ class HbfSearch {
 
   HbfResult<Value> run() {
     nodes_.push_back({problem_.initial_state(), no_id, {}, 0});
-    if (problem_.goal_holds(nodes_[0].state)) return finish(HbfStatus::Solved, 0);
+    if (problem_.goal_holds(nodes_[0].state)) return finish(Status::Solved, 0);
     return params_.search == SearchControl::DeferredBestFirst ? deferred_best_first() : enforced_hill_climbing();
   }
 
@@ -305,7 +295,7 @@ class HbfSearch {
     progress_(HbfProgress{stats_, open});
   }
 
-  HbfStatus stopped_status() const { return stop_.cancelled() ? HbfStatus::Cancelled : HbfStatus::Timeout; }
+  Status stopped_status() const { return stop_.cancelled() ? Status::Cancelled : Status::Stopped; }
 
   // --- Search control 1: deferred greedy best-first search ----------------------------------------
   // Children are queued with the parent's h and evaluated when popped (ties: helpful macros, then
@@ -352,14 +342,14 @@ class HbfSearch {
         const int tier = succ.tier;
         const std::uint32_t child = add_node(e.node, std::move(succ));
         visited.emplace(nodes_[child].state, child);
-        if (problem_.goal_holds(nodes_[child].state)) return finish(HbfStatus::Solved, child);
+        if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
         open.push({ev.h, tier, seq++, child});
       }
       if (ev.can_produce)
         open.push({ev.h + params_.reexpansion_penalty * static_cast<double>(k), 3, seq++, e.node});
       report_progress(open.size());
     }
-    return finish(HbfStatus::NoPlan, no_id);
+    return finish(Status::NoSolution, no_id);
   }
 
   // --- Search control 2: enforced hill climbing ---------------------------------------------------
@@ -405,13 +395,13 @@ class HbfSearch {
             continue;
           }
           const std::uint32_t child = add_node(id, std::move(succ));
-          if (problem_.goal_holds(nodes_[child].state)) return finish(HbfStatus::Solved, child);
+          if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
           queue.push_back(child);
         }
         if (id == current && ev.can_produce) queue.push_back(current);
         report_progress(queue.size());
       }
-      if (!improved) return finish(HbfStatus::NoPlan, no_id);
+      if (!improved) return finish(Status::NoSolution, no_id);
     }
   }
 
@@ -436,13 +426,13 @@ class HbfSearch {
   }
 
   /// The result; for Solved, the plan from the root to `goal_node`, re-applied to record the states.
-  HbfResult<Value> finish(HbfStatus status, std::uint32_t goal_node) {
+  HbfResult<Value> finish(Status status, std::uint32_t goal_node) {
     // "No plan" is only a conclusion when nothing was cut short: a relaxation the stop condition
     // interrupted (h = infinity) proves nothing.
-    if (status == HbfStatus::NoPlan && stop_.should_stop(stats_.expansions)) status = stopped_status();
+    if (status == Status::NoSolution && stop_.should_stop(stats_.expansions)) status = stopped_status();
     HbfResult<Value> res;
     res.status = status;
-    if (status == HbfStatus::Solved) {
+    if (status == Status::Solved) {
       std::vector<ActionId> ids;
       for (std::uint32_t n = goal_node; n != 0; n = nodes_[n].parent)
         ids.insert(ids.begin(), nodes_[n].via.begin(), nodes_[n].via.end());
@@ -459,7 +449,7 @@ class HbfSearch {
         res.instances.push_back(inst);
       }
       HTAMP_CHECK(problem_.goal_holds(s), "internal: plan does not reach the goal");
-      if (status == HbfStatus::Solved) stats_.best_h = 0;
+      if (status == Status::Solved) stats_.best_h = 0;
     }
     refresh_stats();
     res.stats = stats_;
@@ -485,7 +475,7 @@ class HbfSearch {
 
 /// Plans with HBF. `stop` bounds the whole search (deadline, expansion cap via max_iterations, cancel
 /// flag); `rng` is the only randomness (same seed, same plan). Status: Solved (plan, states),
-/// NoPlan (the search space and every sampler exhausted), Timeout or Cancelled (stop fired).
+/// NoSolution (the search space and every sampler exhausted), Stopped or Cancelled (stop fired).
 template <domain D>
 HbfResult<typename D::Value> plan_hbf(const D& d, const HbfParams& params, Rng& rng,
                                       const StopCondition& stop = {}, HbfProgressCallback progress = {}) {

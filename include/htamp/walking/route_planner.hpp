@@ -23,6 +23,7 @@
 #include "htamp/collision/concepts.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/random.hpp"
+#include "htamp/core/status.hpp"
 #include "htamp/core/stop.hpp"
 #include "htamp/planning/motion_validator.hpp"
 #include "htamp/planning/path.hpp"
@@ -49,28 +50,15 @@ struct RouteParams {
   bool cover_edges = true;
 };
 
-enum class RouteStatus { Solved, InvalidStart, InvalidGoal, Stopped, RecheckFailed };
-
-inline const char* to_string(RouteStatus s) {
-  switch (s) {
-    case RouteStatus::Solved: return "solved";
-    case RouteStatus::InvalidStart: return "invalid_start";
-    case RouteStatus::InvalidGoal: return "invalid_goal";
-    case RouteStatus::Stopped: return "stopped";
-    case RouteStatus::RecheckFailed: return "recheck_failed";
-  }
-  return "?";
-}
-
 struct RouteResult {
-  RouteStatus status = RouteStatus::Stopped;
+  Status status = Status::Stopped;  ///< Solved, InvalidStart, InvalidGoal, Stopped, Cancelled or RecheckFailed
   plan::PlanResult rrt;           ///< of the direct RRT-connect call (zeros through the star)
   std::size_t planner_calls = 0; ///< RRT-connect calls (star edges planned, or 1 direct)
   std::size_t shortcuts = 0, removed_vertices = 0;
   std::size_t state_checks = 0;  ///< all volume checks of the call
   double length = 0;             ///< in the SE(2) metric
   double seconds = 0;
-  bool solved() const { return status == RouteStatus::Solved; }
+  bool solved() const { return status == Status::Solved; }
 };
 
 namespace detail_route {
@@ -218,12 +206,7 @@ class RoutePlanner {
     route.clear();
     st.rrt = m.rrt.solve(from, to, stop, rng, m.data, m.path);
     st.planner_calls = 1;
-    switch (st.rrt.status) {
-      case plan::PlanStatus::Solved: st.status = RouteStatus::Solved; break;
-      case plan::PlanStatus::InvalidStart: st.status = RouteStatus::InvalidStart; break;
-      case plan::PlanStatus::InvalidGoal: st.status = RouteStatus::InvalidGoal; break;
-      case plan::PlanStatus::Stopped: st.status = RouteStatus::Stopped; break;
-    }
+    st.status = st.rrt.status;
     if (st.solved()) finish(st, rng, stop);
     if (st.solved()) route.assign(m.path.begin(), m.path.end());
     st.state_checks = m.validator.checks() - checks0;
@@ -243,27 +226,27 @@ class RoutePlanner {
     route.clear();
     if (!m.star || !(m.star->center() == center)) m.star.emplace(m.space, m.rrt, m.validator, center);
     const std::size_t calls0 = m.star->stats().planner_calls;
-    const auto done = [&](RouteStatus s) {
+    const auto done = [&](Status s) {
       st.status = s;
       st.planner_calls = m.star->stats().planner_calls - calls0;
       st.state_checks = m.validator.checks() - checks0;
       st.seconds = seconds_since(t0);
       return st;
     };
-    if (!is_valid(from)) return done(RouteStatus::InvalidStart);
-    if (!is_valid(to)) return done(RouteStatus::InvalidGoal);
+    if (!is_valid(from)) return done(Status::InvalidStart);
+    if (!is_valid(to)) return done(Status::InvalidGoal);
     m.path.clear();
     if (m.space.distance(from, to) == 0) {
       m.path.push_back(from);
     } else {
       const std::vector<Pose2>* e1 = m.star->edge_to(from, stop, rng);
-      if (!e1) return done(RouteStatus::Stopped);
+      if (!e1) return done(stop.cancelled() ? Status::Cancelled : Status::Stopped);
       m.path.assign(e1->rbegin(), e1->rend());  // from -> center
       const std::vector<Pose2>* e2 = m.star->edge_to(to, stop, rng);
-      if (!e2) return done(RouteStatus::Stopped);
+      if (!e2) return done(stop.cancelled() ? Status::Cancelled : Status::Stopped);
       m.path.insert(m.path.end(), e2->begin() + 1, e2->end());
     }
-    st.status = RouteStatus::Solved;
+    st.status = Status::Solved;
     finish(st, rng, stop);
     if (st.solved()) route.assign(m.path.begin(), m.path.end());
     return done(st.status);
@@ -280,7 +263,7 @@ class RoutePlanner {
     if (stop.cancel_flag()) cancel_only.set_cancel_flag(stop.cancel_flag());
     st.shortcuts = plan::shortcut_path(m.space, m.validator, m.path, rng, params_.shortcut_attempts, cancel_only, m.cum);
     st.removed_vertices += plan::reduce_vertices(m.space, m.validator, m.path);
-    if (!plan::check_path(m.space, m.validator, m.path)) st.status = RouteStatus::RecheckFailed;
+    if (!plan::check_path(m.space, m.validator, m.path)) st.status = Status::RecheckFailed;
     st.length = plan::path_length(m.space, m.path);
   }
 

@@ -35,6 +35,7 @@
 #include "htamp/constraints/tsr.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/random.hpp"
+#include "htamp/core/status.hpp"
 #include "htamp/core/stop.hpp"
 #include "htamp/ik/analytic_limb_ik.hpp"
 #include "htamp/ik/stance_check.hpp"
@@ -78,26 +79,13 @@ struct StandingParams {
   std::size_t shortcut_attempts = 40;
 };
 
-enum class StandingStatus { Solved, InvalidStart, InvalidGoal, SolesDiffer, NoPath };
-
-inline const char* to_string(StandingStatus s) {
-  switch (s) {
-    case StandingStatus::Solved: return "solved";
-    case StandingStatus::InvalidStart: return "invalid_start";
-    case StandingStatus::InvalidGoal: return "invalid_goal";
-    case StandingStatus::SolesDiffer: return "soles_differ";
-    case StandingStatus::NoPath: return "no_path";
-  }
-  return "?";
-}
-
 struct StandingResult {
-  StandingStatus status = StandingStatus::NoPath;
+  Status status = Status::NoSolution;  ///< Solved, InvalidStart, InvalidGoal, SolesDiffer or NoSolution
   std::vector<VectorX> path;  ///< q_from, ..., q_to (whole-body configurations)
   bool used_rrt = false;
   std::size_t projections = 0;  ///< projections made (each one state check)
   std::string failure;          ///< what failed, for messages
-  bool ok() const { return status == StandingStatus::Solved; }
+  bool ok() const { return status == Status::Solved; }
 };
 
 /// Projects configurations onto the balanced, feet-fixed manifold of two (or more) fixed soles.
@@ -250,13 +238,13 @@ class StandingPlanner {
     StandingResult r;
     projections_ = 0;
     proj_.set_soles_from(q_from);
-    if (!valid(q_from)) return fail(r, StandingStatus::InvalidStart, "start: " + why(q_from));
+    if (!valid(q_from)) return fail(r, Status::InvalidStart, "start: " + why(q_from));
     {
       const ik::StanceReport rep = proj_.check(q_to);
       if (rep.failure == ik::StanceFailure::foot_pose)
-        return fail(r, StandingStatus::SolesDiffer, "goal soles differ from the start's: " + rep.describe());
+        return fail(r, Status::SolesDiffer, "goal soles differ from the start's: " + rep.describe());
     }
-    if (!valid(q_to)) return fail(r, StandingStatus::InvalidGoal, "goal: " + why(q_to));
+    if (!valid(q_to)) return fail(r, Status::InvalidGoal, "goal: " + why(q_to));
     pelvis_R0_ = kin::base_quaternion(q_from).normalized();
     template_ = q_from;
     to_state(q_from, sa_);
@@ -264,11 +252,11 @@ class StandingPlanner {
     // Straight path.
     r.path.push_back(q_from);
     if (params_.try_straight && append_segment(sa_, q_from, sb_, q_to, r.path)) {
-      r.status = StandingStatus::Solved;
+      r.status = Status::Solved;
       r.projections = projections_;
       return r;
     }
-    if (!params_.use_rrt) return fail(r, StandingStatus::NoPath, "straight path blocked");
+    if (!params_.use_rrt) return fail(r, Status::NoSolution, "straight path blocked");
     // Constrained RRT-connect in planning coordinates.
     r.used_rrt = true;
     State lo(dim_), hi(dim_);
@@ -280,7 +268,7 @@ class StandingPlanner {
     const StopCondition budget = StopCondition(stop).set_max_iterations(
         std::min(stop.max_iterations(), params_.rrt_iterations));
     const auto states = rrt.plan(sa_, sb_, budget, rng);
-    if (!states) return fail(r, StandingStatus::NoPath, "straight path blocked; constrained RRT-connect found none");
+    if (!states) return fail(r, Status::NoSolution, "straight path blocked; constrained RRT-connect found none");
     std::vector<State> sp = *states;
     plan::SimplifyParams sim;
     sim.shortcut_attempts = params_.shortcut_attempts;
@@ -294,13 +282,13 @@ class StandingPlanner {
       } else {
         qb = r.path.back();
         if (!project_state(sp[i], qb) || !valid(qb))
-          return fail(r, StandingStatus::NoPath, "RRT waypoint failed its re-check");
+          return fail(r, Status::NoSolution, "RRT waypoint failed its re-check");
       }
       if (!append_segment(sp[i - 1], qa, sp[i], qb, r.path))
-        return fail(r, StandingStatus::NoPath, "RRT edge failed at the output resolution");
+        return fail(r, Status::NoSolution, "RRT edge failed at the output resolution");
       qa = r.path.back();
     }
-    r.status = StandingStatus::Solved;
+    r.status = Status::Solved;
     r.projections = projections_;
     return r;
   }
@@ -325,7 +313,7 @@ class StandingPlanner {
   }
 
  private:
-  StandingResult& fail(StandingResult& r, StandingStatus s, std::string why) {
+  StandingResult& fail(StandingResult& r, Status s, std::string why) {
     r.status = s;
     r.failure = std::move(why);
     r.path.clear();

@@ -31,7 +31,7 @@ int main() {
   const Vector3 target(0.5, 0.6, 0.0);
   VectorX q = VectorX::Constant(3, 0.3);
   Matrix6X J(6, 3);
-  ik::DlsLevelWorkspace ws(3, 3);
+  ik::DlsWorkspace ws(3);
   VectorX dq(3);
   for (int it = 0; it < 200; ++it) {
     forward_kinematics(model, data, q);

@@ -14,6 +14,7 @@
 
 #include "htamp/config.hpp"
 #include "htamp/core/random.hpp"
+#include "htamp/core/status.hpp"
 #include "htamp/core/stop.hpp"
 #include "htamp/planning/concepts.hpp"
 #include "htamp/planning/nn/linear.hpp"
@@ -27,17 +28,15 @@ struct RrtConnectParams {
   double range = 0.0;
 };
 
-enum class PlanStatus { Solved, InvalidStart, InvalidGoal, Stopped };
-
 /// What one solve did.
 struct PlanResult {
-  PlanStatus status = PlanStatus::Stopped;
+  Status status = Status::Stopped;  ///< Solved, InvalidStart, InvalidGoal, Stopped or Cancelled
   std::size_t iterations = 0;       ///< EXTEND steps toward random samples
   std::size_t state_checks = 0;     ///< validity checks, edges and endpoints included
   std::size_t start_tree_size = 0;  ///< states in the tree rooted at the start
   std::size_t goal_tree_size = 0;   ///< states in the tree rooted at the goal
   double seconds = 0.0;
-  bool solved() const { return status == PlanStatus::Solved; }
+  bool solved() const { return status == Status::Solved; }
 };
 
 /// Mutable buffers of RRT-connect: two trees and scratch states. Reuse one Data across solves:
@@ -102,7 +101,7 @@ class RrtConnect {
     const std::size_t checks0 = validator_->checks();
     PlanResult st;
     path.clear();
-    auto finish = [&](PlanStatus s) {
+    auto finish = [&](Status s) {
       st.status = s;
       st.state_checks = validator_->checks() - checks0;
       st.start_tree_size = data.trees[0].size;
@@ -113,15 +112,15 @@ class RrtConnect {
     data.trees[0].clear();
     data.trees[1].clear();
     if (!space_->satisfies_bounds(from) || !validator_->is_valid(from))
-      return finish(PlanStatus::InvalidStart);
+      return finish(Status::InvalidStart);
     if (!space_->satisfies_bounds(to) || !validator_->is_valid(to))
-      return finish(PlanStatus::InvalidGoal);
+      return finish(Status::InvalidGoal);
     data.trees[0].add(from, Data::no_parent);
     data.trees[1].add(to, Data::no_parent);
     if (space_->distance(from, to) == 0) {
       path.push_back(from);
       if (!(from == to)) path.push_back(to);  // e.g. yaw pi and -pi: end on `to` as given
-      return finish(PlanStatus::Solved);
+      return finish(Status::Solved);
     }
 
     std::size_t a = 0;  // the tree that extends toward the sample this iteration
@@ -139,10 +138,10 @@ class RrtConnect {
       if (con == Step::Reached) {
         ++st.iterations;
         trace(data, a, ia, ib, path);
-        return finish(PlanStatus::Solved);
+        return finish(Status::Solved);
       }
     }
-    return finish(PlanStatus::Stopped);
+    return finish(stop.cancelled() ? Status::Cancelled : Status::Stopped);
   }
 
   /// motion_planner: plans with the planner's own Data; statistics in last_result().
