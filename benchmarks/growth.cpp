@@ -33,7 +33,7 @@
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
 #include "htamp/humanoid/validate.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "instances.hpp"
 #include "support/report.hpp"
 

@@ -11,8 +11,8 @@
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/humanoid/validate.hpp"
-#include "htamp/io/plan.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/plan_file.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "htamp/io/svg.hpp"
 #include "htamp/robots/bundled.hpp"
 #include "instances.hpp"
@@ -92,7 +92,7 @@ int run_checked(io::Scenario scenario, int argc, char** argv) {
   // The robot the scenario names, as its own type: the planner and the validator are templates
   // over the robot and the collision backend (here FCL; the validator sends every pair to FCL).
   const auto robot = instances::load_robot(scenario.robot.model, scenario.robot.model_path);
-  return robots::visit(*robot, [&](const auto& r) { return plan_and_check(r, scenario, options, out_dir); });
+  return robots::visit(*robot.robot, [&](const auto& r) { return plan_and_check(r, scenario, options, out_dir); });
 }
 
 }  // namespace

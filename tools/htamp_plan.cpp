@@ -20,16 +20,14 @@
 
 #include <unistd.h>
 
-#include "htamp/backends/fcl/backend.hpp"
-#include "htamp/humanoid/planner.hpp"
-#include "htamp/io/plan.hpp"
-#include "htamp/io/scenario.hpp"
-#include "htamp/io/seeds.hpp"
+#include "htamp/humanoid/options.hpp"
+#include "htamp/io/plan_file.hpp"
+#include "htamp/io/replay_html.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "htamp/io/svg.hpp"
-#include "htamp/robots/bundled.hpp"
 #include "guarded_main.hpp"
-#include "instances.hpp"
-#include "viewer_robot.hpp"
+#include "programs.hpp"
+#include "three_js.hpp"
 
 namespace {
 
@@ -121,8 +119,7 @@ void write_file(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
-template <class Robot>
-int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& scenario);
+int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, const htamp::io::Scenario& scenario);
 
 }  // namespace
 
@@ -139,32 +136,29 @@ static int run(int argc, char** argv) {
 
   // The robot (bundled, or the scenario's URDF variant), checked here so that a bad file is bad
   // input, named with its field, before any planning.
-  std::unique_ptr<const htamp::robots::AnyRobot> robot;
+  htamp::instances::RobotHandle robot;
   try {
     robot = htamp::instances::load_robot(scenario.robot.model, scenario.robot.model_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "htamp-plan: %s: robot.model: %s\n", args.scenario.c_str(), e.what());
     return 2;
   }
-  return htamp::robots::visit(*robot, [&](const auto& r) { return plan_with(r, args, scenario); });
+  return plan_with(robot, args, scenario);
 }
 
 namespace {
 
-// Plans with `robot` as its own type (the planner is a template over the robot and the backend).
-template <class Robot>
-int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& scenario) {
+// Plans with the loaded robot (the planner, a template over the robot and the backend, is compiled
+// in htamp_instances: programs.hpp).
+int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, const htamp::io::Scenario& scenario) {
   // The grasp seeds, checked here against the robot so that a bad file is bad input.
   htamp::humanoid::PlannerOptions options;
-  const std::string_view hand = robot.palm_name(scenario.robot.hand);
+  const std::string_view hand = htamp::instances::palm_name(robot, scenario.robot.hand);
   try {
-    if (!args.seeds.empty()) {
-      auto seeds = htamp::io::load_seeds(args.seeds);
-      htamp::io::check_seeds_against(seeds, robot.model, args.seeds, hand);
-      options.geometry.seeds = std::make_shared<const htamp::ik::SeedStore>(std::move(seeds));
-    }
+    if (!args.seeds.empty()) options.geometry.seeds = htamp::instances::load_seeds_for(robot, args.seeds, hand);
     if (!args.save_seeds.empty())
-      write_file(args.save_seeds, htamp::io::seeds_to_json(options.geometry.seeds ? *options.geometry.seeds : robot.seeds) + "\n");
+      write_file(args.save_seeds,
+                 htamp::instances::seeds_json(options.geometry.seeds ? *options.geometry.seeds : htamp::instances::seeds(robot)) + "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "htamp-plan: %s\n", e.what());
     return 2;
@@ -188,7 +182,7 @@ int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& s
   }
   htamp::humanoid::PlanOutcome outcome;
   try {
-    outcome = htamp::humanoid::plan_scenario<htamp::backends::FclBackend>(robot, scenario, options);
+    outcome = htamp::instances::plan(robot, scenario, options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nhtamp-plan: %s: %s\n", args.scenario.c_str(), e.what());
     return 2;
@@ -214,7 +208,7 @@ int plan_with(const Robot& robot, const Args& args, const htamp::io::Scenario& s
     if (!args.out.empty()) write_file(args.out, htamp::io::write_plan(plan));
     if (!args.svg.empty() && plan.solved) write_file(args.svg, htamp::io::render_svg(scenario, plan));
     if (!args.html.empty() && plan.solved)
-      write_file(args.html, htamp::io::render_replay_html(scenario, plan, htamp::tools::viewer_robot_of(robot),
+      write_file(args.html, htamp::io::render_replay_html(scenario, plan, htamp::instances::viewer_robot(robot),
                                                           htamp::tools::three_js()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "htamp-plan: %s\n", e.what());

@@ -7,14 +7,12 @@
 #include <memory>
 #include <string>
 
-#include "htamp/backends/fcl/backend.hpp"
-#include "htamp/humanoid/validate.hpp"
+#include "htamp/humanoid/validation_report.hpp"
 #include "htamp/io/error.hpp"
-#include "htamp/io/plan.hpp"
-#include "htamp/io/scenario.hpp"
-#include "htamp/robots/bundled.hpp"
+#include "htamp/io/plan_file.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "guarded_main.hpp"
-#include "instances.hpp"
+#include "programs.hpp"
 
 namespace {
 
@@ -48,19 +46,15 @@ int run(int argc, char** argv) {
   for (const std::string& w : plan.warnings) std::cerr << "warning: " << w << "\n";
   // A robot.model that does not load (an unknown name, a URDF that is not a variant of a bundled
   // robot) is bad input, not an invalid plan.
-  std::unique_ptr<const htamp::robots::AnyRobot> robot;
+  htamp::instances::RobotHandle robot;
   try {
     robot = htamp::instances::load_robot(scenario.robot.model, scenario.robot.model_path);
   } catch (const std::exception& e) {
     std::cerr << "htamp-validate: " << scenario_path << ": robot.model: " << e.what() << "\n";
     return 2;
   }
-  // The checker's own world, in FCL, with every pair through FCL's narrow phase (none through the
-  // closed-form tests the planner's default backend uses).
-  const htamp::backends::FclBackend fcl_only({htamp::backends::FclPairPolicy::FclOnly});
-  const htamp::humanoid::ValidationReport report = htamp::robots::visit(*robot, [&](const auto& r) {
-    return htamp::humanoid::validate_plan<htamp::backends::FclBackend>(r, scenario, plan, {}, fcl_only);
-  });
+  // The checker's own world, in FCL, with every pair through FCL's narrow phase (instances::validate).
+  const htamp::humanoid::ValidationReport report = htamp::instances::validate(robot, scenario, plan);
   if (!report.solved) {
     std::cout << "plan not solved: " << report.reason << "\n";
     return 1;

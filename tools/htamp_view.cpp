@@ -12,11 +12,12 @@
 #include <string>
 
 #include "htamp/io/error.hpp"
-#include "htamp/io/plan.hpp"
+#include "htamp/io/plan_file.hpp"
 #include "htamp/io/replay_html.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "guarded_main.hpp"
-#include "viewer_robot.hpp"
+#include "programs.hpp"
+#include "three_js.hpp"
 
 namespace {
 
@@ -71,7 +72,7 @@ int run(int argc, char** argv) {
 
   htamp::io::ViewerRobot robot;
   try {
-    robot = htamp::tools::load_viewer_robot(scenario);
+    robot = htamp::instances::viewer_robot(htamp::instances::load_robot(scenario.robot.model, scenario.robot.model_path));
   } catch (const std::exception& e) {
     bad_input(scenario_path + ": robot.model: " + e.what());
   }

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "htamp/io/plan.hpp"
+#include "htamp/io/plan_file.hpp"
 
 namespace {
 

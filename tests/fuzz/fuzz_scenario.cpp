@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "htamp/io/svg.hpp"
 
 namespace {

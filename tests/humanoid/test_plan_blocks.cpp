@@ -8,8 +8,8 @@
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/humanoid/validate.hpp"
-#include "htamp/io/plan.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/plan_file.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "instances.hpp"
 #include "support/drchubo.hpp"
 

@@ -9,8 +9,8 @@
 
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
-#include "htamp/io/plan.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/plan_file.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "instances.hpp"
 #include "support/drchubo.hpp"
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "htamp/io/plan.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/plan_file.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "htamp/io/svg.hpp"
 
 /// Feeds `data` to the scenario loader (and, if it loads, to the picture). The only outcome

@@ -11,9 +11,9 @@
 
 #include "support/paths.hpp"
 #include "htamp/core/random.hpp"
-#include "htamp/io/plan.hpp"
+#include "htamp/io/plan_file.hpp"
 #include "htamp/io/replay.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "htamp/io/svg.hpp"
 #include "io/fuzz_scenario.hpp"
 
@@ -234,6 +234,15 @@ TEST_CASE("states along a plan follow picks, places and the wiring", "[io][repla
   // The final state written in the plan is the replayed one.
   for (const auto& [name, o] : p.final_state.objects) CHECK(st.back().objects.at(name).on == o.on);
   CHECK(st.back().force_fields == p.final_state.force_fields);
+  // final_state_of: the plan file's final_state of the replayed end (what the planner writes).
+  const FinalState f = final_state_of(st.back());
+  CHECK(f.robot == Pose2{0, 0, 0});
+  CHECK(f.force_fields == st.back().force_fields);
+  CHECK(f.buttons.at("switch") == ButtonState::Inactive);
+  const ObjectPlacement& g = st.back().objects.at("green_1");
+  CHECK(f.objects.at("green_1").on == "middle");
+  CHECK(f.objects.at("green_1").pose == ObjectPoseArray{g.pose.x, g.pose.y, g.z, g.pose.yaw});
+  CHECK(f.objects.size() == s.objects.size());
 
   Plan bad = p;
   std::get<PlaceAction>(bad.actions[5]).table = "nowhere";

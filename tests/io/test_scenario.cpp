@@ -9,7 +9,7 @@
 #include <string>
 
 #include "support/paths.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/scenario_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace htamp;

@@ -16,7 +16,7 @@
 
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
-#include "htamp/io/scenario.hpp"
+#include "htamp/io/scenario_file.hpp"
 #include "instances.hpp"
 #include "htamp/task/task.hpp"
 #include "htamp/walking/route_planner.hpp"

@@ -7,6 +7,8 @@
 #include <iostream>
 
 #include "validate/fixture.hpp"
+#include "htamp/io/plan_file.hpp"
+#include "htamp/io/scenario_file.hpp"
 
 using namespace htamp;
 using namespace validate_test;

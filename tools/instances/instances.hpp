@@ -1,7 +1,7 @@
 #pragma once
 // The bundled robots' planner and validator, compiled once: explicit instantiation declarations of
 // humanoid::plan_scenario and humanoid::validate_plan for each bundled robot in the FCL backend, and
-// the loading of a bundled robot (robots.hpp).
+// (programs.hpp) the same behind plain functions for a unit that includes no template.
 // A unit that includes this after the library headers does not instantiate them itself (the
 // definitions are in plan_*.cpp and validate_*.cpp of the htamp_instances library, which the
 // tools, the examples, the tests and the benchmarks link); a unit that does not include it still
@@ -12,7 +12,7 @@
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
-#include "robots.hpp"
+#include "programs.hpp"
 
 namespace htamp::humanoid {
 

@@ -1,8 +1,9 @@
 // The DRC-HUBO's planner in the FCL backend, instantiated once for every program that links
-// htamp_instances (instances.hpp declares it).
+// htamp_instances (instances.hpp declares it; programs.hpp's instances::plan calls it).
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
-#include "htamp/robots/drchubo/robot.hpp"
+#include "htamp/robots/bundled.hpp"
+#include "programs.hpp"
 
 namespace htamp::humanoid {
 
@@ -10,3 +11,12 @@ template PlanOutcome plan_scenario<backends::FclBackend, drchubo::Robot>(
     const drchubo::Robot&, const io::Scenario&, const PlannerOptions&, const backends::FclBackend&);
 
 }  // namespace htamp::humanoid
+
+namespace htamp::instances {
+
+humanoid::PlanOutcome plan(const RobotHandle& robot, const io::Scenario& scenario,
+                           const humanoid::PlannerOptions& options) {
+  return robots::visit(*robot.robot, [&](const auto& r) { return humanoid::plan_scenario<backends::FclBackend>(r, scenario, options); });
+}
+
+}  // namespace htamp::instances

@@ -1,8 +1,9 @@
-// The plan validator for the DRC-HUBO in the FCL backend, instantiated once for every program that
-// links htamp_instances (instances.hpp declares it).
+// The DRC-HUBO's plan checker in the FCL backend, instantiated once for every program that
+// links htamp_instances (instances.hpp declares it; programs.hpp's instances::validate calls it).
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/validate.hpp"
-#include "htamp/robots/drchubo/robot.hpp"
+#include "htamp/robots/bundled.hpp"
+#include "programs.hpp"
 
 namespace htamp::humanoid {
 
@@ -11,3 +12,17 @@ template ValidationReport validate_plan<backends::FclBackend, drchubo::Robot>(
     const backends::FclBackend&);
 
 }  // namespace htamp::humanoid
+
+namespace htamp::instances {
+
+humanoid::ValidationReport validate(const RobotHandle& robot, const io::Scenario& scenario,
+                                    const io::Plan& plan, const humanoid::ValidateOptions& options) {
+  // The checker's own world, with every pair through FCL's narrow phase (none through the
+  // closed-form tests the planner's default backend uses).
+  const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly});
+  return robots::visit(*robot.robot, [&](const auto& r) {
+    return humanoid::validate_plan<backends::FclBackend>(r, scenario, plan, options, fcl_only);
+  });
+}
+
+}  // namespace htamp::instances

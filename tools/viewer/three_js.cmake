@@ -1,5 +1,5 @@
 # three.js r111 from Debian's libjs-three, embedded into the tools at build time (the static
-# library htamp_three_js: htamp_three_js[] and htamp_three_js_size, see tools/viewer_robot.hpp), so
+# library htamp_three_js: htamp_three_js[] and htamp_three_js_size, see tools/three_js.hpp), so
 # that the replay pages they write need no file at run time and load nothing.
 find_file(HTAMP_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
           DOC "three.js r111 (Debian package libjs-three), embedded into the replay pages")

@@ -24,6 +24,7 @@
 #include "htamp/collision/placed_shape.hpp"
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/humanoid/lazy_tests.hpp"
+#include "htamp/humanoid/options.hpp"
 #include "htamp/humanoid/plan_export.hpp"
 #include "htamp/humanoid/records.hpp"
 #include "htamp/humanoid/world.hpp"
@@ -39,59 +40,6 @@
 #include "htamp/walking/walking_volume.hpp"
 
 namespace htamp::humanoid {
-
-/// How walking routes are planned (paper, section V): `Deferred` assumes every route feasible
-/// during the search and plans them for the final plan only; `Rrt` calls a new RRT-connect per
-/// Move sample; `Star` answers through the multi-query star roadmap centred at the start.
-enum class RouteStrategy { Deferred, Rrt, Star };
-
-struct GeometryParams {
-  RouteStrategy strategy = RouteStrategy::Star;
-  std::size_t samples_per_evaluation = 24;  ///< HBF sampler calls per state evaluation (8 starves the blocks search)
-  /// RRT-connect iterations of one route query (the star's edge to a new stance, or a direct
-  /// route); a way around enabled fields gets a tenth, a deferred route of the final plan four
-  /// times as many. Iterations, not seconds: the same seed gives the same plan on any machine.
-  std::size_t route_iterations = 4000;
-  /// Seeds tried per grasp target (nearest first). 5, not 10: a target the five nearest seeds
-  /// miss is rarely reached by the next five, and a new target is cheaper (bench: blocks, swap
-  /// and puzzle at 10 seeds each, docs/humanoid.md).
-  int grasp_seeds = 5;
-  /// The standing trajectories (walk-ready to a grasp or press and back, feet fixed): output
-  /// resolution and the budget of the constrained RRT-connect behind a blocked straight path.
-  /// 0.09 rad and 18 mm between configurations, under the validator's 0.1 rad and 20 mm: the
-  /// standing planner is 3/4 of the planning time (perf), and its cost goes with the resolution.
-  walking::StandingParams standing = [] {
-    walking::StandingParams p;
-    p.max_joint_step = 0.09;
-    p.max_pelvis_step = 0.018;
-    return p;
-  }();
-  double placement_margin = 0.01;          ///< placed footprints keep this inside the table top
-  double table_reach = 0.15;               ///< placements within this of a table edge (m)
-  /// A grasp fits an object when the robot's heading points in across an edge that is within
-  /// table_reach + this of the object (m): the hand reaches a little past the placement band.
-  double grasp_edge_slack = 0.15;
-  /// Whether the robot can face a table edge is probed with the walking volume's front this far
-  /// out from the edge (m).
-  double edge_probe_clearance = 0.125;
-  /// A pick's approach and a place's depart may bring the hand links into contact with the object
-  /// only while the palm is within this of the grasp (m): the validator's contact reach less 1 cm.
-  double contact_reach = 0.09;
-  bool trace = false;                      ///< print each seed's stance, IK, approach and standing outcome to stderr
-  /// Grasp seeds for Algorithm 2 in place of the robot's generated ones (io::load_seeds reads
-  /// a file of them, io::check_seeds_against checks it fits the model). Null: the robot's.
-  std::shared_ptr<const ik::SeedStore> seeds;
-};
-
-/// What the samplers did, by kind (the plan file's `stats.samples`).
-struct SamplerCounters {
-  std::uint64_t pick = 0, place = 0, press = 0, move = 0;
-  std::uint64_t ik_calls = 0, ik_failures = 0, approach_failures = 0, standing_failures = 0;
-  std::uint64_t route_calls = 0, route_failures = 0;
-  std::map<std::string, std::uint64_t> by_kind() const {
-    return {{"pick", pick}, {"place", place}, {"press", press}, {"move", move}};
-  }
-};
 
 /// The largest distance from a link's frame origin to any point of its collision shapes (m): a
 /// sphere of this radius about every frame origin covers the robot.

@@ -13,53 +13,14 @@
 #include "htamp/core/stop.hpp"
 #include "htamp/humanoid/domain.hpp"
 #include "htamp/humanoid/geometry.hpp"
+#include "htamp/humanoid/options.hpp"
 #include "htamp/io/plan.hpp"
+#include "htamp/io/replay.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/task/search.hpp"
 #include "htamp/walking/footsteps.hpp"
 
 namespace htamp::humanoid {
-
-struct PlannerOptions {
-  RouteStrategy strategy = RouteStrategy::Star;
-  std::uint64_t seed = 1;
-  double time_limit = 60.0;  ///< seconds, for the whole job (search, deferred routes, footsteps)
-  /// HBF's search control and successor generation (task/search.hpp); its sampler budget per
-  /// evaluation comes from `geometry.samples_per_evaluation`, its progress hook from `progress`.
-  /// Enforced hill climbing by default: the paper ran deferred greedy best-first, but in the
-  /// puzzle the delete relaxation (a hand both holding and empty) leaves GBFS on a plateau of
-  /// ever new sampled states with h < the true next step's, while EHC's breadth-first escape
-  /// finds the detour over the middle table (docs/humanoid.md has the figures).
-  task::HbfParams hbf = [] {
-    task::HbfParams p;
-    p.search = task::SearchControl::EnforcedHillClimbing;
-    return p;
-  }();
-  const std::atomic<bool>* cancel = nullptr;  ///< set from another thread to stop
-  task::HbfProgressCallback progress;         ///< called every `progress_every` expansions
-  std::size_t progress_every = 1;
-  GeometryParams geometry;
-};
-
-struct PlanOutcome {
-  io::Plan plan;
-  task::HbfStats search;
-  SamplerCounters counters;
-  bool solved() const { return plan.solved; }
-};
-
-namespace detail_planner {
-
-inline std::string strategy_name(RouteStrategy s) {
-  switch (s) {
-    case RouteStrategy::Deferred: return "deferred";
-    case RouteStrategy::Rrt: return "rrt";
-    case RouteStrategy::Star: return "star";
-  }
-  return "star";
-}
-
-}  // namespace detail_planner
 
 /// Plans `scenario` end to end for `robot` (any humanoid_robot) in collision backend `Backend`
 /// (`prototype` carries the backend's parameters). Never returns a plan that breaks a constraint
@@ -215,21 +176,15 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   }
   plan.stats.footstep_time_s = seconds_since(tf);
 
-  // The final state, from HBF's last state.
-  const auto& last = result.states.back();
-  plan.final_state.robot = rec.stances[last[HumanoidDomain<Geometry>::r]->id].base;
-  for (std::size_t j = 0; j < geo.object_count(); ++j) {
-    const auto& v = last[domain.o(j)];
-    if (!v) return fail("internal: an object is still held at the end");
-    const ObjectPose& p = rec.poses[v->id];
-    const Vector3 c = p.world_T_object.translation();
-    plan.final_state.objects[geo.object_name(j)] = {geo.table_name(p.table), {c.x(), c.y(), c.z(), p.yaw}};
+  // The final state, replayed from the actions (io/replay.hpp, as the pictures and the validator
+  // see the plan). A plan of ours that does not replay is an internal error, not bad input.
+  try {
+    const io::WorldState end = io::states_along(scenario, plan).back();
+    if (end.held) return fail("internal: \"" + *end.held + "\" is still held at the end");
+    plan.final_state = io::final_state_of(end);
+  } catch (const io::InputError& e) {
+    return fail(std::string("internal: the plan does not replay: ") + e.what());
   }
-  for (std::size_t m = 0; m < geo.field_count(); ++m)
-    plan.final_state.force_fields[geo.field_name(m)] = last[domain.f(m)]->id == 1;
-  for (std::size_t k = 0; k < geo.button_count(); ++k)
-    plan.final_state.buttons[geo.button_name(k)] =
-        last[domain.b(k)]->id == 1 ? io::ButtonState::Active : io::ButtonState::Inactive;
 
   plan.solved = true;
   plan.stats.plan_length = plan.actions.size();

@@ -1,7 +1,8 @@
 #pragma once
 // The world states along a plan, derived from the scenario's start and the plan's actions:
 // objects change at pick / place, buttons and (through the wiring) force fields at presses.
-// Used by the picture; a validator can use it to know the state each step is checked in.
+// The one replay of a plan's world state: the pictures (svg.hpp, replay_html.hpp) draw it and the
+// planner writes its final_state from it (final_state_of).
 
 #include <map>
 #include <optional>
@@ -56,11 +57,7 @@ inline void apply_action(const Scenario& s, WorldState& w, const Action& a, std:
   auto press = [&](const std::string& button, ButtonState to, const std::string& field) {
     if (!s.find_button(button)) fail(field, "no button \"" + button + "\" in scenario \"" + s.name + "\"");
     w.buttons[button] = to;
-    if (const WiringSpec* ws = s.find_wiring(button)) {
-      const WiringEffect& e = to == ButtonState::Active ? ws->press_down : ws->press_release;
-      for (const auto& f : e.enable) w.force_fields[f] = true;
-      for (const auto& f : e.disable) w.force_fields[f] = false;
-    }
+    apply_wiring(s, button, to, w.force_fields);
   };
   std::visit(
       [&](const auto& x) {
@@ -122,6 +119,16 @@ inline std::vector<WorldState> states_along(const Scenario& s, const Plan& p,
     apply_action(s, out.back(), p.actions[i], i, plan_name);
   }
   return out;
+}
+
+/// The plan file's final_state of a state: objects as [x, y, z, yaw] on their tables.
+inline FinalState final_state_of(const WorldState& w) {
+  FinalState f;
+  f.robot = w.robot;
+  for (const auto& [name, o] : w.objects) f.objects[name] = {o.on, {o.pose.x, o.pose.y, o.z, o.pose.yaw}};
+  f.force_fields = w.force_fields;
+  f.buttons = w.buttons;
+  return f;
 }
 
 }  // namespace htamp::io

@@ -11,15 +11,10 @@
 #include <variant>
 
 #include "htamp/kinematics/urdf.hpp"
+#include "htamp/robots/any_robot.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
 
 namespace htamp::robots {
-
-/// The names robot.model may give (htamp-scenario/1).
-inline constexpr std::array<std::string_view, 1> bundled_names{"drchubo"};
-
-/// One loaded robot of any bundled kind.
-using AnyRobot = std::variant<drchubo::Robot>;
 
 /// Loads a scenario's robot: `model` is robot.model as written, `model_path` the path it names
 /// resolved against the scenario's folder ("" for a bundled name). Throws kin::UrdfError (a URDF

@@ -47,6 +47,7 @@
 #include "htamp/planning/simplify.hpp"
 #include "htamp/planning/spaces/real_vector_space.hpp"
 #include "htamp/walking/concepts.hpp"
+#include "htamp/walking/standing_params.hpp"
 #include "htamp/walking/walking_volume.hpp"
 
 namespace htamp::walking {
@@ -59,24 +60,6 @@ struct StandingLeg {
   Index base_frame = 0;
   Index sole_frame = 0;
   constraints::SoleRectangle sole;
-};
-
-struct StandingParams {
-  double max_joint_step = 0.05;   ///< [rad] between consecutive output configurations
-  double max_pelvis_step = 0.01;  ///< [m] between consecutive output configurations
-  int balance_iterations = 8;     ///< pelvis steps of the projection's balance correction
-  double balance_extra = 0.001;   ///< [m] the correction aims this much deeper than the margin
-  double balance_gain = 1.4;      ///< pelvis shift per CoM shift needed (about 1 / the moved mass)
-  int max_bisections = 5;         ///< refinements of a segment whose projection jumps too far
-  ik::StanceTolerances tolerances{};
-  bool try_straight = true;       ///< false: the constrained RRT-connect only (tests, comparisons)
-  // Fallback constrained RRT-connect.
-  bool use_rrt = true;
-  std::size_t rrt_iterations = 1500;
-  double pelvis_xy_box = 0.08;    ///< [m] pelvis sampling box about the endpoints' pelvis
-  double pelvis_z_down = 0.10, pelvis_z_up = 0.03;  ///< [m]
-  double pelvis_tilt = 0.15;      ///< [rad] pelvis rotation-vector bound
-  std::size_t shortcut_attempts = 40;
 };
 
 struct StandingResult {

@@ -16,16 +16,12 @@
 
 #include "htamp/io/error.hpp"
 
+#include "htamp/io/detail/limits.hpp"
+
 namespace htamp::io::detail {
 
 using Json = nlohmann::json;
 
-/// Lengths and coordinates beyond this (metres) are treated as corrupt input, not as a room.
-inline constexpr double max_magnitude = 1.0e4;
-/// Angles beyond this (radians) are corrupt input; smaller ones are wrapped.
-inline constexpr double max_angle = 1.0e3;
-/// Deeper nesting than any of our formats needs is refused before it can cost stack or time.
-inline constexpr std::size_t max_depth = 64;
 
 /// A short description of a value for error messages ("a string", "the number 3").
 inline std::string describe(const Json& j) {

@@ -1,7 +1,7 @@
 #pragma once
-// The robot as the replay page (io/replay_html.hpp) sees it, shared by htamp-plan --html and
-// htamp-view. viewer_robot() converts any kin::Model and its collision::RobotGeometry; the one
-// place that knows which robot the tools use is load_viewer_robot() / viewer_robot_of() below.
+// The robot as the replay page (io/replay_html.hpp) sees it, for htamp-plan --html and htamp-view
+// (through instances::viewer_robot, programs.hpp): viewer_robot() converts any kin::Model and its
+// collision::RobotGeometry, viewer_robot_of() any humanoid_robot.
 
 #include <memory>
 #include <string>
@@ -10,19 +10,12 @@
 #include "htamp/collision/robot_geometry.hpp"
 #include "htamp/io/replay_html.hpp"
 #include "htamp/io/scenario.hpp"
+#include "htamp/kinematics/floating_base.hpp"
 #include "htamp/kinematics/model.hpp"
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/humanoid/plan_export.hpp"
-#include "htamp/robots/bundled.hpp"
-#include "robots.hpp"
-
-// three.js r111 (Debian's libjs-three), embedded at build time (tools/CMakeLists.txt).
-extern const char htamp_three_js[];
-extern const unsigned long htamp_three_js_size;
 
 namespace htamp::tools {
-
-inline std::string_view three_js() { return {htamp_three_js, htamp_three_js_size}; }
 
 using humanoid::pose_array;
 
@@ -83,8 +76,6 @@ inline io::ViewerRobot viewer_robot(const kin::Model& model, const collision::Ro
   return r;
 }
 
-// ---- which robot: the one place to adapt when the tools choose robots differently -------------
-
 /// The page's robot of any humanoid: its model and link geometry in the walk-ready posture, the
 /// root placed relative to the walking base as walk_ready_q has it (base at the origin).
 template <humanoid::humanoid_robot R>
@@ -93,12 +84,6 @@ io::ViewerRobot viewer_robot_of(const R& robot) {
   const Isometry3 base_T_root = kin::base_placement(q);
   return viewer_robot(robot.model, robot.geometry, q, base_T_root, std::string(robot.palm_name(Side::left)),
                       std::string(robot.palm_name(Side::right)));
-}
-
-/// The robot a scenario's robot.model names (robots::load_robot). Throws what the loader throws.
-inline io::ViewerRobot load_viewer_robot(const io::Scenario& scenario) {
-  const auto robot = instances::load_robot(scenario.robot.model, scenario.robot.model_path);
-  return robots::visit(*robot, [](const auto& r) { return viewer_robot_of(r); });
 }
 
 }  // namespace htamp::tools

@@ -1,0 +1,59 @@
+#pragma once
+// What the command-line tools do with a bundled robot, compiled once in the htamp_instances
+// libraries: loading it, planning and validating with it, its seeds and its replay model. A tool's
+// own unit includes this (options, reports, file formats) and none of the planner, the checker or
+// a robot's definition, which it would otherwise compile again. instances.hpp has the same
+// planner and checker as extern templates, for units that call the library's templates directly.
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "htamp/core/types.hpp"
+#include "htamp/humanoid/options.hpp"
+#include "htamp/humanoid/validation_report.hpp"
+#include "htamp/io/plan.hpp"
+#include "htamp/io/replay_html.hpp"
+#include "htamp/io/scenario.hpp"
+#include "htamp/robots/any_robot.hpp"
+
+namespace htamp::instances {
+
+/// A loaded bundled robot. A unit that holds one and passes it to the functions below needs no
+/// robot's definition. (A class of its own, not the shared pointer itself: a call with a
+/// std::variant of the robots among its argument types looks into the variant through
+/// argument-dependent lookup, which needs every robot type complete.)
+struct RobotHandle {
+  std::shared_ptr<const robots::AnyRobot> robot;
+};
+
+/// robots::load_robot (same arguments, same errors). (robots.cpp)
+RobotHandle load_robot(const std::string& model, const std::string& model_path);
+
+/// The name of the robot's hand frame on side `s`. (robots.cpp)
+std::string_view palm_name(const RobotHandle& robot, Side s);
+
+/// The grasp seeds the robot generated. (robots.cpp)
+const ik::SeedStore& seeds(const RobotHandle& robot);
+
+/// A seed file read with io::load_seeds and checked with io::check_seeds_against for the robot's
+/// model and the hand frame `hand`; throws what they throw. (robots.cpp)
+std::shared_ptr<const ik::SeedStore> load_seeds_for(const RobotHandle& robot, const std::string& path,
+                                                     std::string_view hand);
+
+/// io::seeds_to_json: the seeds as an htamp-seeds/1 document. (robots.cpp)
+std::string seeds_json(const ik::SeedStore& seeds);
+
+/// The robot as the replay page draws it (viewer_robot.hpp). (robots.cpp)
+io::ViewerRobot viewer_robot(const RobotHandle& robot);
+
+/// humanoid::plan_scenario in the FCL backend for the loaded robot. (plan_drchubo_fcl.cpp)
+humanoid::PlanOutcome plan(const RobotHandle& robot, const io::Scenario& scenario,
+                           const humanoid::PlannerOptions& options);
+
+/// humanoid::validate_plan for the loaded robot in a world of its own in FCL, every pair through
+/// FCL's narrow phase (backends::FclPairPolicy::FclOnly). (validate_drchubo_fcl.cpp)
+humanoid::ValidationReport validate(const RobotHandle& robot, const io::Scenario& scenario,
+                                    const io::Plan& plan, const humanoid::ValidateOptions& options = {});
+
+}  // namespace htamp::instances
