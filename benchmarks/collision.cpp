@@ -1,5 +1,5 @@
 // bench_collision: one walking-volume state check (the 0.6 x 0.8 x 1.8 m box) in the doorway room
-// of ../shared/bench/README.md, per backend, on free and on overlapping poses; plus the box-box
+// (docs/collision.md), per backend, on free and on overlapping poses; plus the box-box
 // pair tests alone (FCL's boxBox2 vs the separating-axis test) and the OMPL-style FCL setup
 // (collision objects in a dynamic AABB tree) as the same-machine reference.
 #include <benchmark/benchmark.h>

@@ -1,6 +1,6 @@
 // Whole-body IK benchmarks.
 //   bench_ik [--targets FILE] [--grasps N] [google-benchmark options]
-// 1. Fixed feet: 200 right-palm targets (FILE = ../shared/bench/drchubo_ik_targets.json, or, without
+// 1. Fixed feet: 200 right-palm targets (FILE: the fixed target set of docs/ik.md, or, without
 //    --targets, 200 generated the same way: FK of random right-arm configurations from the stance,
 //    kept when the palm is >= 0.20 m ahead of the pelvis). One cold Algorithm 1 from the stance per
 //    target. Figures ik_fixed_feet_success / _median_us / _p90_us.

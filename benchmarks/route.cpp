@@ -1,4 +1,4 @@
-// Walking-route planning in the doorway room of ../shared/bench/README.md: RRT-connect in SE(2)
+// Walking-route planning in the doorway room (docs/planning.md): RRT-connect in SE(2)
 // with the 0.6 x 0.8 x 1.8 m walking box, 200 fixed-seed queries, for each collision backend;
 // then the star roadmap over 50 queries among 10 configurations; then nearest-neighbour and
 // state-check microbenchmarks (Google Benchmark) that back the defaults in docs/planning.md.

@@ -12,7 +12,7 @@ using namespace htamp::constraints;
 
 namespace {
 
-// DRC-HUBO sole contact rectangles (../shared/bench/README.md), right mirrored in y.
+// DRC-HUBO sole contact rectangles (docs/drchubo-model.md), right mirrored in y.
 const SoleRectangle left_sole{-0.0758, 0.1368, -0.0670, 0.0770};
 const SoleRectangle right_sole = left_sole.mirrored_in_y();
 
