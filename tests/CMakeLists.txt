@@ -2,7 +2,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # One test executable per top folder (tests/<folder>/*.cpp -> test_<folder>), sharing one main.
-add_library(htamp_catch_main STATIC support/catch_main.cpp support/drchubo.cpp)
+add_library(htamp_catch_main STATIC support/catch_main.cpp)
 target_link_libraries(htamp_catch_main PUBLIC Catch2::Catch2 htamp_instances htamp_warnings)
 target_include_directories(htamp_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(htamp_catch_main PUBLIC

@@ -47,6 +47,10 @@ std::string seeds_json(const ik::SeedStore& seeds);
 /// The robot as the replay page draws it (viewer_robot.hpp). (robots.cpp)
 io::ViewerRobot viewer_robot(const RobotHandle& robot);
 
+/// The bundled DRC-HUBO, built on first use and kept for the process, for the tests and benchmarks
+/// that use it as its own type (it is complete where robots/drchubo/robot.hpp is included). (robots.cpp)
+const drchubo::Robot& bundled_drchubo();
+
 /// humanoid::plan_scenario in the FCL backend for the loaded robot. (plan_drchubo_fcl.cpp)
 humanoid::PlanOutcome plan(const RobotHandle& robot, const io::Scenario& scenario,
                            const humanoid::PlannerOptions& options);

@@ -29,6 +29,11 @@ std::shared_ptr<const ik::SeedStore> load_seeds_for(const RobotHandle& robot, co
   return std::make_shared<const ik::SeedStore>(std::move(seeds));
 }
 
+const drchubo::Robot& bundled_drchubo() {
+  static const drchubo::Robot robot;
+  return robot;
+}
+
 io::ViewerRobot viewer_robot(const RobotHandle& robot) {
   return robots::visit(*robot.robot, [](const auto& r) { return tools::viewer_robot_of(r); });
 }
