@@ -86,9 +86,10 @@ target_compile_options(htamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 reports -Wrestrict / -Wstringop-overflow inside libstdc++'s own std::string operator+
-  # at -O2 (GCC bugs 105329 and 105651), and the same inlined copy as -Warray-bounds; they point
-  # into <bits/char_traits.h>, not at our code.
-  target_compile_options(htamp_warnings INTERFACE -Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
+  # at -O2 (GCC bugs 105329 and 105651), and the same inlined copy as -Warray-bounds and
+  # -Wstringop-overread; they point into <bits/char_traits.h>, not at our code.
+  target_compile_options(htamp_warnings INTERFACE -Wno-restrict -Wno-stringop-overflow -Wno-array-bounds
+                         -Wno-stringop-overread)
 endif()
 if(HTAMP_SANITIZE)
   target_compile_options(htamp_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer

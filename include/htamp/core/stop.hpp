@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <limits>
 
+#include "htamp/core/status.hpp"
+
 namespace htamp {
 
 using Clock = std::chrono::steady_clock;
@@ -57,6 +59,8 @@ class StopCondition {
     return has_deadline_ && Clock::now() >= deadline_;
   }
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+  /// The status of a call this condition stopped: Cancelled if the flag is set, else Stopped.
+  Status stopped_status() const { return cancelled() ? Status::Cancelled : Status::Stopped; }
   bool has_deadline() const { return has_deadline_; }
   Clock::time_point deadline() const { return deadline_; }
   std::size_t max_iterations() const { return max_iterations_; }

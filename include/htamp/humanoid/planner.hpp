@@ -179,7 +179,8 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   // The final state, replayed from the actions (io/replay.hpp, as the pictures and the validator
   // see the plan). A plan of ours that does not replay is an internal error, not bad input.
   try {
-    const io::WorldState end = io::states_along(scenario, plan).back();
+    io::WorldState end = io::initial_state(scenario);
+    for (std::size_t i = 0; i < plan.actions.size(); ++i) io::apply_action(scenario, end, plan.actions[i], i);
     if (end.held) return fail("internal: \"" + *end.held + "\" is still held at the end");
     plan.final_state = io::final_state_of(end);
   } catch (const io::InputError& e) {

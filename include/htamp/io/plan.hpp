@@ -3,13 +3,9 @@
 // writer and a validating loader: io/plan_file.hpp.
 
 #include <array>
-#include <cmath>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
 #include <string_view>
 #include <variant>

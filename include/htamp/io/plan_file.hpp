@@ -2,10 +2,14 @@
 // Reading and writing htamp-plan/1 files (docs/formats.md) into the values of io/plan.hpp, apart
 // from them so that a unit that only uses plans does not compile the JSON reader.
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 

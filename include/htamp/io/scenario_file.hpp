@@ -2,11 +2,14 @@
 // Reading and writing htamp-scenario/1 files (docs/formats.md) into the values of io/scenario.hpp,
 // apart from them so that a unit that only uses scenarios does not compile the JSON reader.
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 

@@ -295,7 +295,6 @@ class HbfSearch {
     progress_(HbfProgress{stats_, open});
   }
 
-  Status stopped_status() const { return stop_.cancelled() ? Status::Cancelled : Status::Stopped; }
 
   // --- Search control 1: deferred greedy best-first search ----------------------------------------
   // Children are queued with the parent's h and evaluated when popped (ties: helpful macros, then
@@ -317,7 +316,7 @@ class HbfSearch {
     visited.emplace(nodes_[0].state, 0);
     open.push({0.0, 0, seq++, 0});
     while (!open.empty()) {
-      if (stop_.should_stop(stats_.expansions)) return finish(stopped_status(), no_id);
+      if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
       const Entry e = open.top();
       open.pop();
       const bool reexpansion = nodes_[e.node].expansions > 0;
@@ -365,7 +364,7 @@ class HbfSearch {
       std::unordered_set<State, StateHash> seen{nodes_[current].state};  // lookups only
       bool improved = false;
       while (!queue.empty() && !improved) {
-        if (stop_.should_stop(stats_.expansions)) return finish(stopped_status(), no_id);
+        if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
         const std::uint32_t id = queue.front();
         queue.pop_front();
         Evaluation ev;
@@ -429,7 +428,7 @@ class HbfSearch {
   HbfResult<Value> finish(Status status, std::uint32_t goal_node) {
     // "No plan" is only a conclusion when nothing was cut short: a relaxation the stop condition
     // interrupted (h = infinity) proves nothing.
-    if (status == Status::NoSolution && stop_.should_stop(stats_.expansions)) status = stopped_status();
+    if (status == Status::NoSolution && stop_.should_stop(stats_.expansions)) status = stop_.stopped_status();
     HbfResult<Value> res;
     res.status = status;
     if (status == Status::Solved) {

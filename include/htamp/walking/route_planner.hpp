@@ -240,10 +240,10 @@ class RoutePlanner {
       m.path.push_back(from);
     } else {
       const std::vector<Pose2>* e1 = m.star->edge_to(from, stop, rng);
-      if (!e1) return done(stop.cancelled() ? Status::Cancelled : Status::Stopped);
+      if (!e1) return done(stop.stopped_status());
       m.path.assign(e1->rbegin(), e1->rend());  // from -> center
       const std::vector<Pose2>* e2 = m.star->edge_to(to, stop, rng);
-      if (!e2) return done(stop.cancelled() ? Status::Cancelled : Status::Stopped);
+      if (!e2) return done(stop.stopped_status());
       m.path.insert(m.path.end(), e2->begin() + 1, e2->end());
     }
     st.status = Status::Solved;

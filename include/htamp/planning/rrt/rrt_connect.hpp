@@ -141,7 +141,7 @@ class RrtConnect {
         return finish(Status::Solved);
       }
     }
-    return finish(stop.cancelled() ? Status::Cancelled : Status::Stopped);
+    return finish(stop.stopped_status());
   }
 
   /// motion_planner: plans with the planner's own Data; statistics in last_result().
