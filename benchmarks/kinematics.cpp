@@ -6,6 +6,7 @@
 
 #include "htamp/kinematics/kinematics.hpp"
 #include "htamp/robots/drchubo/arm_ik.hpp"  // limb IK block
+#include "htamp/robots/drchubo/limb_chain.hpp"
 #include "htamp/robots/drchubo/leg_ik.hpp"  // limb IK block
 #include "htamp/robots/drchubo/model.hpp"
 #include "support/report.hpp"
@@ -83,7 +84,7 @@ struct LimbTargets {
 };
 
 template <int N>
-LimbTargets<N> limb_targets(const drchubo::LimbChain& chain, std::uint64_t seed) {
+LimbTargets<N> limb_targets(const ik::LimbChain& chain, std::uint64_t seed) {
   Rng rng(seed);
   LimbTargets<N> t;
   for (int k = 0; k < 1024; ++k) {
@@ -92,13 +93,13 @@ LimbTargets<N> limb_targets(const drchubo::LimbChain& chain, std::uint64_t seed)
       q[i] = uniform(rng, chain.joints[static_cast<std::size_t>(i)].lower,
                      chain.joints[static_cast<std::size_t>(i)].upper);
     t.q.push_back(q);
-    t.T.push_back(drchubo::limb_forward(chain, q));
+    t.T.push_back(ik::limb_forward(chain, q));
   }
   return t;
 }
 
 void BM_LegIk(benchmark::State& state) {
-  const drchubo::LimbChain chain = drchubo::leg_chain(model(), drchubo::Side::left);
+  const ik::LimbChain chain = drchubo::leg_chain(model(), drchubo::Side::left);
   const drchubo::LegIk ik(chain);
   const auto targets = limb_targets<6>(chain, 2);
   drchubo::LegIk::Solutions sols;
@@ -113,7 +114,7 @@ void BM_LegIk(benchmark::State& state) {
 BENCHMARK(BM_LegIk);
 
 void BM_ArmIk(benchmark::State& state) {
-  const drchubo::LimbChain chain = drchubo::arm_chain(model(), drchubo::Side::left);
+  const ik::LimbChain chain = drchubo::arm_chain(model(), drchubo::Side::left);
   const drchubo::ArmIk ik(chain);
   const auto targets = limb_targets<7>(chain, 3);
   drchubo::ArmIk::Solutions sols;
@@ -128,7 +129,7 @@ void BM_ArmIk(benchmark::State& state) {
 BENCHMARK(BM_ArmIk);
 
 void BM_ArmIkNearest(benchmark::State& state) {
-  const drchubo::LimbChain chain = drchubo::arm_chain(model(), drchubo::Side::left);
+  const ik::LimbChain chain = drchubo::arm_chain(model(), drchubo::Side::left);
   const drchubo::ArmIk ik(chain);
   const auto targets = limb_targets<7>(chain, 4);
   drchubo::ArmIk::Configuration q;

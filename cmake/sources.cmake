@@ -12,7 +12,8 @@ file(GLOB_RECURSE HTAMP_HEADERS_core CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_
      ${htamp_include}/ik/*.hpp ${htamp_include}/planning/*.hpp ${htamp_include}/task/*.hpp
      ${htamp_include}/collision/*.hpp ${htamp_include}/backends/primitive/*.hpp)
 list(APPEND HTAMP_HEADERS_core include/htamp/config.hpp include/htamp/version.hpp)
-set(HTAMP_HEADERS_urdf include/htamp/kinematics/urdf.hpp include/htamp/collision/urdf.hpp)
+set(HTAMP_HEADERS_urdf include/htamp/kinematics/urdf.hpp include/htamp/collision/urdf.hpp
+    include/htamp/ik/limb/chain_urdf.hpp)
 list(REMOVE_ITEM HTAMP_HEADERS_core ${HTAMP_HEADERS_urdf})
 file(GLOB_RECURSE HTAMP_HEADERS_fcl CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
      ${htamp_include}/backends/fcl/*.hpp)

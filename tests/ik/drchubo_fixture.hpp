@@ -23,10 +23,10 @@ namespace htamp::ik_test {
 
 /// A limb chain read off the kinematic model (so that q_indices are the model's).
 template <std::size_t N>
-drchubo::LimbChain chain_from_model(const kin::Model& m, std::string_view base_frame,
+ik::LimbChain chain_from_model(const kin::Model& m, std::string_view base_frame,
                                     const std::array<std::string_view, N>& joints,
                                     std::string_view tip_frame) {
-  drchubo::LimbChain c;
+  ik::LimbChain c;
   c.base_frame = std::string(base_frame);
   c.tip_frame = std::string(tip_frame);
   const kin::Frame& base = m.frame(m.frame_id(base_frame));
@@ -35,7 +35,7 @@ drchubo::LimbChain chain_from_model(const kin::Model& m, std::string_view base_f
   for (std::size_t i = 0; i < N; ++i) {
     const kin::Joint& j = m.joint(m.joint_id(joints[i]));
     HTAMP_CHECK(j.parent == prev, "chain_from_model: joint " + j.name + " does not follow");
-    drchubo::LimbJoint lj;
+    ik::LimbJoint lj;
     lj.name = j.name;
     lj.parent_T_joint = (i == 0 ? prev_T_chainframe.inverse() : Isometry3::Identity()) * j.parent_T_joint;
     lj.axis = j.axis;

@@ -289,11 +289,11 @@ TEST_CASE("bad limb chains are refused with an error", "[limb_ik]") {
   CHECK_THROWS_AS(ArmIk(bent_arm), htamp::Error);
 
   const std::array<std::string_view, 2> wrong_order{"LHR", "LHY"};
-  CHECK_THROWS_AS(limb_chain_from_urdf(reference_urdf(), "Body_TSY", wrong_order, "x",
+  CHECK_THROWS_AS(ik::limb_chain_from_urdf(reference_urdf(), "Body_TSY", wrong_order, "x",
                                        Isometry3::Identity()),
                   htamp::Error);
   const std::array<std::string_view, 1> missing{"NOPE"};
-  CHECK_THROWS_AS(limb_chain_from_urdf(reference_urdf(), "Body_TSY", missing, "x",
+  CHECK_THROWS_AS(ik::limb_chain_from_urdf(reference_urdf(), "Body_TSY", missing, "x",
                                        Isometry3::Identity()),
                   htamp::Error);
 }

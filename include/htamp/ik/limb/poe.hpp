@@ -1,6 +1,6 @@
 #pragma once
-// Private to robots/drchubo: the limb in product-of-exponentials form and the Paden-Kahan
-// subproblems the closed-form leg and arm solvers are built from.
+// The limb in product-of-exponentials form and the Paden-Kahan subproblems the closed-form leg and
+// arm solvers (spherical_leg.hpp, spherical_arm.hpp) are built from.
 //
 // Product of exponentials: base_T_tip(q) = E_0(q_0) ... E_{n-1}(q_{n-1}) * base_T_tip(0), where
 // E_i is the rotation by q_i about joint i's axis line as it lies at q = 0, in base coordinates.
@@ -15,9 +15,9 @@
 #include "htamp/config.hpp"
 #include "htamp/core/angles.hpp"
 #include "htamp/core/types.hpp"
-#include "htamp/robots/drchubo/limb_chain.hpp"
+#include "htamp/ik/limb/chain.hpp"
 
-namespace htamp::drchubo::detail {
+namespace htamp::ik::poe {
 
 /// A rigid motion x -> R x + t (cheaper to compose than a 4x4 Isometry3).
 struct Rigid {
@@ -228,4 +228,4 @@ struct PoeLimb {
   }
 };
 
-}  // namespace htamp::drchubo::detail
+}  // namespace htamp::ik::poe
