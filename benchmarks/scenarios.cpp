@@ -1,9 +1,12 @@
 // The paper's Fig. 10 for htamp: the three scenarios, each with the three route strategies, over
-// N seeds. Per cell: success %, median (MAD) planning time, median plan length, median footstep
-// time. Every solved plan is re-checked by the independent validator; an invalid one aborts the
-// run (a wrong plan is a defect, not a data point).
-//   bench_scenarios [--trials N] [--time-limit S] [--scenarios a,b,..] [--strategies a,b,..]
-// Figures: scenario_<name>_<strategy>_{success,median_s,mad_s,plan_length,footsteps_ms}.
+// N seeds, for each bundled robot asked for (the DRC-HUBO plans examples/scenarios/<name>.json, the
+// JVRC-1 <name>_jvrc1.json). Per cell: success %, median (MAD) planning time, median plan length,
+// median footstep time. Every solved plan is re-checked by the independent validator; an invalid
+// one aborts the run (a wrong plan is a defect, not a data point).
+//   bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b,..]
+//                   [--strategies a,b,..]
+// Figures: scenario_<name>_<strategy>_{success,median_s,mad_s,plan_length,footsteps_ms} for the
+// DRC-HUBO, scenario_<robot>_<name>_<strategy>_... for another robot.
 
 #include <cmath>
 #include <cstdio>
@@ -16,6 +19,7 @@
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
+#include "htamp/robots/jvrc1/robot.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/scenario_file.hpp"
 #include "instances.hpp"
@@ -34,65 +38,53 @@ humanoid::RouteStrategy strategy_of(const std::string& s) {
 }
 
 struct Cell {
-  std::string scenario, strategy;
+  std::string robot, scenario, strategy;
   int trials = 0, solved = 0;
   std::vector<double> seconds, length, footsteps_ms;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // The bundled DRC-HUBO; plans re-checked as htamp-validate does (every pair through FCL).
-  const drchubo::Robot hubo;
-  const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly});
+struct Settings {
   int trials = 20;
   double time_limit = 60.0;
   std::vector<std::string> scenarios{"blocks", "swap", "puzzle"}, strategies{"star", "rrt", "deferred"};
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--trials" && has_value) trials = std::atoi(argv[++i]);
-    else if (a == "--time-limit" && has_value) time_limit = std::atof(argv[++i]);
-    else if (a == "--scenarios" && has_value) scenarios = bench::split_list(argv[++i]);
-    else if (a == "--strategies" && has_value) strategies = bench::split_list(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: bench_scenarios [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b]\n");
-      return 2;
-    }
-  }
-  if (trials < 1 || !(time_limit > 0)) {
-    std::fprintf(stderr, "bench_scenarios: --trials must be >= 1 and --time-limit > 0\n");
-    return 2;
-  }
-  std::vector<Cell> cells;
-  for (const std::string& name : scenarios) {
-    const io::Scenario sc = io::load_scenario(std::string(HTAMP_SOURCE_DIR) + "/examples/scenarios/" + name + ".json");
-    for (const std::string& strategy : strategies) {
+};
+
+/// Runs every cell of `robot`; false when a plan is invalid (the run stops).
+template <class Robot>
+bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells) {
+  // Plans re-checked as htamp-validate does (every pair through FCL).
+  const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly});
+  const std::string rname(robot.name());
+  const std::string suffix = rname == "drchubo" ? "" : "_" + rname;
+  for (const std::string& name : set.scenarios) {
+    const io::Scenario sc = io::load_scenario(std::string(HTAMP_SOURCE_DIR) + "/examples/scenarios/" + name + suffix + ".json");
+    for (const std::string& strategy : set.strategies) {
       Cell cell;
+      cell.robot = rname;
       cell.scenario = name;
       cell.strategy = strategy;
-      for (int seed = 1; seed <= trials; ++seed) {
+      for (int seed = 1; seed <= set.trials; ++seed) {
         humanoid::PlannerOptions o;
         o.strategy = strategy_of(strategy);
         o.seed = static_cast<std::uint64_t>(seed);
-        o.time_limit = time_limit;
-        const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(hubo, sc, o);
+        o.time_limit = set.time_limit;
+        const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, sc, o);
         ++cell.trials;
-        std::fprintf(stderr, "  %s %s seed %d: %s, %.2f s\n", name.c_str(), strategy.c_str(), seed,
+        std::fprintf(stderr, "  %s %s %s seed %d: %s, %.2f s\n", rname.c_str(), name.c_str(), strategy.c_str(), seed,
                      out.solved() ? "solved" : out.plan.reason.c_str(), out.plan.stats.planning_time_s);
         if (!out.solved()) continue;
-        const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(hubo, sc, out.plan, {}, fcl_only);
+        const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(robot, sc, out.plan, {}, fcl_only);
         if (!report.valid()) {
-          std::fprintf(stderr, "bench_scenarios: %s %s seed %d: the plan is INVALID (%zu violations)\n", name.c_str(),
-                       strategy.c_str(), seed, report.violations.size());
-          return 1;
+          std::fprintf(stderr, "bench_scenarios: %s %s %s seed %d: the plan is INVALID (%zu violations)\n", rname.c_str(),
+                       name.c_str(), strategy.c_str(), seed, report.violations.size());
+          return false;
         }
         ++cell.solved;
         cell.seconds.push_back(out.plan.stats.planning_time_s);
         cell.length.push_back(static_cast<double>(out.plan.stats.plan_length));
         cell.footsteps_ms.push_back(1000.0 * out.plan.stats.footstep_time_s);
       }
-      const std::string key = "scenario_" + name + "_" + strategy;
+      const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy;
       bench::figure((key + "_success").c_str(), 100.0 * cell.solved / cell.trials);
       bench::figure((key + "_median_s").c_str(), bench::median(cell.seconds));
       bench::figure((key + "_mad_s").c_str(), bench::mad(cell.seconds));
@@ -102,8 +94,45 @@ int main(int argc, char** argv) {
       cells.push_back(std::move(cell));
     }
   }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings set;
+  std::vector<std::string> robots{"drchubo"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--trials" && has_value) set.trials = std::atoi(argv[++i]);
+    else if (a == "--time-limit" && has_value) set.time_limit = std::atof(argv[++i]);
+    else if (a == "--scenarios" && has_value) set.scenarios = bench::split_list(argv[++i]);
+    else if (a == "--strategies" && has_value) set.strategies = bench::split_list(argv[++i]);
+    else if (a == "--robot" && has_value) robots = bench::split_list(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b]\n");
+      return 2;
+    }
+  }
+  if (set.trials < 1 || !(set.time_limit > 0)) {
+    std::fprintf(stderr, "bench_scenarios: --trials must be >= 1 and --time-limit > 0\n");
+    return 2;
+  }
+  for (const std::string& r : robots)
+    if (r != "drchubo" && r != "jvrc1") {
+      std::fprintf(stderr, "bench_scenarios: unknown robot \"%s\" (drchubo, jvrc1)\n", r.c_str());
+      return 2;
+    }
+  for (const std::string& s : set.strategies) strategy_of(s);  // refuse a bad name before any run
+  std::vector<Cell> cells;
+  for (const std::string& r : robots) {
+    const bool ok = r == "drchubo" ? run_robot(instances::bundled_drchubo(), set, cells)
+                                   : run_robot(instances::bundled_jvrc1(), set, cells);
+    if (!ok) return 1;
+  }
   // The table, laid out like the paper's Fig. 10 (time limit per run: --time-limit).
-  std::printf("\n%-8s %-9s %8s %18s %12s %14s\n", "scenario", "strategy", "success", "time median (MAD)",
+  std::printf("\n%-8s %-8s %-9s %8s %18s %12s %14s\n", "robot", "scenario", "strategy", "success", "time median (MAD)",
               "plan length", "footsteps ms");
   for (const Cell& c : cells) {
     char time[64] = "-", length[32] = "-", steps[32] = "-";
@@ -112,7 +141,7 @@ int main(int argc, char** argv) {
       std::snprintf(length, sizeof length, "%.0f", bench::median(c.length));
       std::snprintf(steps, sizeof steps, "%.1f", bench::median(c.footsteps_ms));
     }
-    std::printf("%-8s %-9s %7.0f%% %18s %12s %14s\n", c.scenario.c_str(), c.strategy.c_str(),
+    std::printf("%-8s %-8s %-9s %7.0f%% %18s %12s %14s\n", c.robot.c_str(), c.scenario.c_str(), c.strategy.c_str(),
                 100.0 * c.solved / c.trials, time, length, steps);
   }
   return 0;

@@ -97,7 +97,8 @@ endif()
 # a small sweep of scenarios and route strategies (benchmarks/run scenarios runs 20 seeds of each).
 # Deferred routes fail on swap and puzzle by design (as in the paper): checked on blocks only.
 if(TARGET htamp-plan AND TARGET htamp-validate)
-  foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt)
+  foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt
+              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star)
     string(REPLACE ":" ";" parts ${run})
     list(GET parts 0 scenario)
     list(GET parts 1 strategy)

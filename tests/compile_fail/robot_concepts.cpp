@@ -63,7 +63,7 @@ struct Humanoid {
 #else
   humanoid::BoxGrasps box_grasps(double) const;
 #endif
-  double side_grasp_up_sign(Side) const;
+  humanoid::HandLayout hand_layout(Side) const;
 #if HTAMP_CASE != 4  // humanoid_robot 5: no press pose
   Isometry3 press_pose(const Vector3&, double) const;
 #endif

@@ -12,6 +12,7 @@
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
+#include "htamp/robots/jvrc1/robot.hpp"
 #include "programs.hpp"
 
 namespace htamp::humanoid {
@@ -20,6 +21,11 @@ extern template PlanOutcome plan_scenario<backends::FclBackend, drchubo::Robot>(
     const drchubo::Robot&, const io::Scenario&, const PlannerOptions&, const backends::FclBackend&);
 extern template ValidationReport validate_plan<backends::FclBackend, drchubo::Robot>(
     const drchubo::Robot&, const io::Scenario&, const io::Plan&, const ValidateOptions&,
+    const backends::FclBackend&);
+extern template PlanOutcome plan_scenario<backends::FclBackend, jvrc1::Robot>(
+    const jvrc1::Robot&, const io::Scenario&, const PlannerOptions&, const backends::FclBackend&);
+extern template ValidationReport validate_plan<backends::FclBackend, jvrc1::Robot>(
+    const jvrc1::Robot&, const io::Scenario&, const io::Plan&, const ValidateOptions&,
     const backends::FclBackend&);
 
 }  // namespace htamp::humanoid

@@ -2,7 +2,7 @@
 // htamp_instances (instances.hpp declares it; programs.hpp's instances::plan calls it).
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
-#include "htamp/robots/bundled.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
 #include "programs.hpp"
 
 namespace htamp::humanoid {
@@ -12,11 +12,11 @@ template PlanOutcome plan_scenario<backends::FclBackend, drchubo::Robot>(
 
 }  // namespace htamp::humanoid
 
-namespace htamp::instances {
+namespace htamp::instances::detail {
 
-humanoid::PlanOutcome plan(const RobotHandle& robot, const io::Scenario& scenario,
-                           const humanoid::PlannerOptions& options) {
-  return robots::visit(*robot.robot, [&](const auto& r) { return humanoid::plan_scenario<backends::FclBackend>(r, scenario, options); });
+humanoid::PlanOutcome plan_robot(const drchubo::Robot& robot, const io::Scenario& scenario,
+                                 const humanoid::PlannerOptions& options) {
+  return humanoid::plan_scenario<backends::FclBackend>(robot, scenario, options);
 }
 
-}  // namespace htamp::instances
+}  // namespace htamp::instances::detail

@@ -23,8 +23,12 @@ namespace htamp::instances {
 /// robot's definition. (A class of its own, not the shared pointer itself: a call with a
 /// std::variant of the robots among its argument types looks into the variant through
 /// argument-dependent lookup, which needs every robot type complete.)
+/// The robot's own pointer (one of them set) lets plan() and validate() pick its instance without
+/// the robots' definitions.
 struct RobotHandle {
   std::shared_ptr<const robots::AnyRobot> robot;
+  const drchubo::Robot* drchubo = nullptr;
+  const jvrc1::Robot* jvrc1 = nullptr;
 };
 
 /// robots::load_robot (same arguments, same errors). (robots.cpp)
@@ -51,13 +55,33 @@ io::ViewerRobot viewer_robot(const RobotHandle& robot);
 /// that use it as its own type (it is complete where robots/drchubo/robot.hpp is included). (robots.cpp)
 const drchubo::Robot& bundled_drchubo();
 
-/// humanoid::plan_scenario in the FCL backend for the loaded robot. (plan_drchubo_fcl.cpp)
-humanoid::PlanOutcome plan(const RobotHandle& robot, const io::Scenario& scenario,
-                           const humanoid::PlannerOptions& options);
+/// The bundled JVRC-1, likewise. (robots.cpp)
+const jvrc1::Robot& bundled_jvrc1();
+
+namespace detail {
+// One unit per robot and program part (plan_<robot>_fcl.cpp, validate_<robot>_fcl.cpp), so that
+// the two cores compile them side by side; plan() and validate() pick the robot's.
+humanoid::PlanOutcome plan_robot(const drchubo::Robot&, const io::Scenario&, const humanoid::PlannerOptions&);
+humanoid::PlanOutcome plan_robot(const jvrc1::Robot&, const io::Scenario&, const humanoid::PlannerOptions&);
+humanoid::ValidationReport validate_robot(const drchubo::Robot&, const io::Scenario&, const io::Plan&,
+                                          const humanoid::ValidateOptions&);
+humanoid::ValidationReport validate_robot(const jvrc1::Robot&, const io::Scenario&, const io::Plan&,
+                                          const humanoid::ValidateOptions&);
+}  // namespace detail
+
+/// humanoid::plan_scenario in the FCL backend for the loaded robot. (plan_<robot>_fcl.cpp)
+inline humanoid::PlanOutcome plan(const RobotHandle& robot, const io::Scenario& scenario,
+                                  const humanoid::PlannerOptions& options) {
+  return robot.drchubo ? detail::plan_robot(*robot.drchubo, scenario, options)
+                       : detail::plan_robot(*robot.jvrc1, scenario, options);
+}
 
 /// humanoid::validate_plan for the loaded robot in a world of its own in FCL, every pair through
-/// FCL's narrow phase (backends::FclPairPolicy::FclOnly). (validate_drchubo_fcl.cpp)
-humanoid::ValidationReport validate(const RobotHandle& robot, const io::Scenario& scenario,
-                                    const io::Plan& plan, const humanoid::ValidateOptions& options = {});
+/// FCL's narrow phase (backends::FclPairPolicy::FclOnly). (validate_<robot>_fcl.cpp)
+inline humanoid::ValidationReport validate(const RobotHandle& robot, const io::Scenario& scenario,
+                                           const io::Plan& plan, const humanoid::ValidateOptions& options = {}) {
+  return robot.drchubo ? detail::validate_robot(*robot.drchubo, scenario, plan, options)
+                       : detail::validate_robot(*robot.jvrc1, scenario, plan, options);
+}
 
 }  // namespace htamp::instances

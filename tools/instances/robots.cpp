@@ -9,7 +9,10 @@
 namespace htamp::instances {
 
 RobotHandle load_robot(const std::string& model, const std::string& model_path) {
-  return {robots::load_robot(model, model_path)};
+  RobotHandle h{robots::load_robot(model, model_path)};
+  h.drchubo = std::get_if<drchubo::Robot>(h.robot.get());
+  h.jvrc1 = std::get_if<jvrc1::Robot>(h.robot.get());
+  return h;
 }
 
 std::string_view palm_name(const RobotHandle& robot, Side s) {
@@ -31,6 +34,11 @@ std::shared_ptr<const ik::SeedStore> load_seeds_for(const RobotHandle& robot, co
 
 const drchubo::Robot& bundled_drchubo() {
   static const drchubo::Robot robot;
+  return robot;
+}
+
+const jvrc1::Robot& bundled_jvrc1() {
+  static const jvrc1::Robot robot;
   return robot;
 }
 

@@ -2,27 +2,24 @@
 // links htamp_instances (instances.hpp declares it; programs.hpp's instances::validate calls it).
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/validate.hpp"
-#include "htamp/robots/bundled.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
 #include "programs.hpp"
 
 namespace htamp::humanoid {
 
 template ValidationReport validate_plan<backends::FclBackend, drchubo::Robot>(
-    const drchubo::Robot&, const io::Scenario&, const io::Plan&, const ValidateOptions&,
-    const backends::FclBackend&);
+    const drchubo::Robot&, const io::Scenario&, const io::Plan&, const ValidateOptions&, const backends::FclBackend&);
 
 }  // namespace htamp::humanoid
 
-namespace htamp::instances {
+namespace htamp::instances::detail {
 
-humanoid::ValidationReport validate(const RobotHandle& robot, const io::Scenario& scenario,
-                                    const io::Plan& plan, const humanoid::ValidateOptions& options) {
+humanoid::ValidationReport validate_robot(const drchubo::Robot& robot, const io::Scenario& scenario,
+                                          const io::Plan& plan, const humanoid::ValidateOptions& options) {
   // The checker's own world, with every pair through FCL's narrow phase (none through the
   // closed-form tests the planner's default backend uses).
   const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly});
-  return robots::visit(*robot.robot, [&](const auto& r) {
-    return humanoid::validate_plan<backends::FclBackend>(r, scenario, plan, options, fcl_only);
-  });
+  return humanoid::validate_plan<backends::FclBackend>(robot, scenario, plan, options, fcl_only);
 }
 
-}  // namespace htamp::instances
+}  // namespace htamp::instances::detail

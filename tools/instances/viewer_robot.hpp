@@ -62,9 +62,13 @@ inline io::ViewerRobot viewer_robot(const kin::Model& model, const collision::Ro
           } else if constexpr (std::is_same_v<T, collision::Capsule>) {
             s.kind = io::ViewerShape::Kind::Capsule;
             s.size = {x.radius, x.length, 0};
-          } else {
+          } else if constexpr (std::is_same_v<T, collision::Cylinder>) {
             s.kind = io::ViewerShape::Kind::Cylinder;
             s.size = {x.radius, x.length, 0};
+          } else {
+            s.kind = io::ViewerShape::Kind::Hull;
+            for (const Vector3& v : x.hull->vertices) s.vertices.push_back({v.x(), v.y(), v.z()});
+            s.faces = x.hull->faces;
           }
         },
         l.shape);

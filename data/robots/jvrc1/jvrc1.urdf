@@ -917,36 +917,36 @@
     <limit effort="100.0" lower="-2.61799387799" upper="2.61799387799" velocity="3.66519"/>
   </joint>
   <joint name="R_UTHUMB" type="fixed">
-    <origin rpy="0.785398163397 0 0" xyz="0.0 0.033 -0.084"/>
+    <origin rpy="0.33 0 0" xyz="0.0 0.033 -0.084"/>
     <parent link="R_WRIST_Y_S"/>
     <child link="R_UTHUMB_S"/>
   </joint>
   <joint name="R_LTHUMB" type="fixed">
-    <origin rpy="-0.785398163397 0 0" xyz="0.0 -2.47024622979e-15 -0.045"/>
+    <origin rpy="-0.33 0 0" xyz="0.0 -2.47024622979e-15 -0.045"/>
     <parent link="R_UTHUMB_S"/>
     <child link="R_LTHUMB_S"/>
     <mimic joint="R_UTHUMB" multiplier="3" offset="0"/>
   </joint>
   <joint name="R_UINDEX" type="fixed">
-    <origin rpy="-0.785398163397 0 0" xyz="0.025 -0.016 -0.084"/>
+    <origin rpy="-0.33 0 0" xyz="0.025 -0.016 -0.084"/>
     <parent link="R_WRIST_Y_S"/>
     <child link="R_UINDEX_S"/>
     <mimic joint="R_UTHUMB" multiplier="-1" offset="0"/>
   </joint>
   <joint name="R_LINDEX" type="fixed">
-    <origin rpy="0.785398163397 0 0" xyz="3.46944695195e-17 -2.77555756156e-17 -0.045"/>
+    <origin rpy="0.33 0 0" xyz="3.46944695195e-17 -2.77555756156e-17 -0.045"/>
     <parent link="R_UINDEX_S"/>
     <child link="R_LINDEX_S"/>
     <mimic joint="R_UTHUMB" multiplier="-3" offset="0"/>
   </joint>
   <joint name="R_ULITTLE" type="fixed">
-    <origin rpy="-0.785398163397 0 0" xyz="-0.025 -0.016 -0.084"/>
+    <origin rpy="-0.33 0 0" xyz="-0.025 -0.016 -0.084"/>
     <parent link="R_WRIST_Y_S"/>
     <child link="R_ULITTLE_S"/>
     <mimic joint="R_UTHUMB" multiplier="-1" offset="0"/>
   </joint>
   <joint name="R_LLITTLE" type="fixed">
-    <origin rpy="0.785398163397 0 0" xyz="-3.46944695195e-17 -1.38777878078e-16 -0.045"/>
+    <origin rpy="0.33 0 0" xyz="-3.46944695195e-17 -1.38777878078e-16 -0.045"/>
     <parent link="R_ULITTLE_S"/>
     <child link="R_LLITTLE_S"/>
     <mimic joint="R_UTHUMB" multiplier="-3" offset="0"/>
@@ -1001,36 +1001,36 @@
     <limit effort="100.0" lower="-2.61799387799" upper="2.61799387799" velocity="3.66519"/>
   </joint>
   <joint name="L_UTHUMB" type="fixed">
-    <origin rpy="-0.785398163397 0 0" xyz="0.0 -0.033 -0.084"/>
+    <origin rpy="-0.33 0 0" xyz="0.0 -0.033 -0.084"/>
     <parent link="L_WRIST_Y_S"/>
     <child link="L_UTHUMB_S"/>
   </joint>
   <joint name="L_LTHUMB" type="fixed">
-    <origin rpy="0.785398163397 0 0" xyz="0.0 2.16493489802e-15 -0.045"/>
+    <origin rpy="0.33 0 0" xyz="0.0 2.16493489802e-15 -0.045"/>
     <parent link="L_UTHUMB_S"/>
     <child link="L_LTHUMB_S"/>
     <mimic joint="L_UTHUMB" multiplier="3" offset="0"/>
   </joint>
   <joint name="L_UINDEX" type="fixed">
-    <origin rpy="0.785398163397 0 0" xyz="0.025 0.016 -0.084"/>
+    <origin rpy="0.33 0 0" xyz="0.025 0.016 -0.084"/>
     <parent link="L_WRIST_Y_S"/>
     <child link="L_UINDEX_S"/>
     <mimic joint="L_UTHUMB" multiplier="-1" offset="0"/>
   </joint>
   <joint name="L_LINDEX" type="fixed">
-    <origin rpy="-0.785398163397 0 0" xyz="3.46944695195e-17 1.38777878078e-16 -0.045"/>
+    <origin rpy="-0.33 0 0" xyz="3.46944695195e-17 1.38777878078e-16 -0.045"/>
     <parent link="L_UINDEX_S"/>
     <child link="L_LINDEX_S"/>
     <mimic joint="L_UTHUMB" multiplier="-3" offset="0"/>
   </joint>
   <joint name="L_ULITTLE" type="fixed">
-    <origin rpy="0.785398163397 0 0" xyz="-0.025 0.016 -0.084"/>
+    <origin rpy="0.33 0 0" xyz="-0.025 0.016 -0.084"/>
     <parent link="L_WRIST_Y_S"/>
     <child link="L_ULITTLE_S"/>
     <mimic joint="L_UTHUMB" multiplier="-1" offset="0"/>
   </joint>
   <joint name="L_LLITTLE" type="fixed">
-    <origin rpy="-0.785398163397 0 0" xyz="-3.46944695195e-17 2.77555756156e-17 -0.045"/>
+    <origin rpy="-0.33 0 0" xyz="-3.46944695195e-17 2.77555756156e-17 -0.045"/>
     <parent link="L_ULITTLE_S"/>
     <child link="L_LLITTLE_S"/>
     <mimic joint="L_UTHUMB" multiplier="-3" offset="0"/>

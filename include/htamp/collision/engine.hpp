@@ -5,6 +5,9 @@
 // A backend is this engine plus a narrow phase `N`:
 //   bool N::intersect(const PlacedShape&, const PlacedShape&) const;      exact overlap
 //   double N::distance(const PlacedShape&, const PlacedShape&) const;     when N::supports_distance
+//   void N::prepare(const Shape&);   optional: called with every shape the engine is given (a world
+//                                    object, a link, the held object), e.g. to build a backend's
+//                                    own form of a convex hull once
 
 #include <algorithm>
 #include <array>
@@ -33,6 +36,7 @@ class ShapeEngine {
   // --- world edits (requirement 2) ---
   ObjectId add_object(std::string_view name, const Shape& shape, const Isometry3& world_T_object) {
     const ObjectId id = world_.add(name, shape, world_T_object);
+    prepare(shape);
     rebuild_active();
     return id;
   }
@@ -67,6 +71,7 @@ class ShapeEngine {
       HTAMP_CHECK(l.frame >= 0, "collision: link geometry '" + l.name + "' has a negative frame");
       HTAMP_CHECK(is_valid(l.shape), "collision: link geometry '" + l.name + "' is invalid");
       links_.push_back({l.frame, l.shape, l.frame_T_shape});
+      prepare(l.shape);
       frames_needed_ = std::max(frames_needed_, static_cast<std::size_t>(l.frame) + 1);
     }
     for (std::size_t i = 0; i < links_.size(); ++i)
@@ -81,6 +86,7 @@ class ShapeEngine {
   void attach_object(const HeldObject& h) {
     HTAMP_CHECK(h.frame >= 0, "collision: held object frame must be >= 0");
     HTAMP_CHECK(is_valid(h.shape), "collision: held object shape is invalid");
+    prepare(h.shape);
     held_ = h;
     update_held_skip();
   }
@@ -160,6 +166,9 @@ class ShapeEngine {
   const Narrowphase& narrowphase() const noexcept { return narrow_; }
 
  private:
+  void prepare(const Shape& s) {
+    if constexpr (requires(Narrowphase& n) { n.prepare(s); }) narrow_.prepare(s);
+  }
   struct Link {
     Index frame;
     Shape shape;

@@ -1,7 +1,8 @@
 #pragma once
 // Exact intersection tests for boxes, spheres and capsules that compute no contacts: the
 // separating-axis box-box test, closest points between segments, and segment-box distance.
-// Shared by PrimitiveBackend and FclBackend ("use what is fastest where it is exact").
+// Shared by PrimitiveBackend and FclBackend ("use what is fastest where it is exact"). A pair with
+// a convex hull goes to GJK (collision/gjk.hpp).
 
 #include <algorithm>
 #include <array>
@@ -9,6 +10,7 @@
 #include <limits>
 #include <utility>
 
+#include "htamp/collision/gjk.hpp"
 #include "htamp/collision/placed_shape.hpp"
 
 namespace htamp::collision::exact {
@@ -152,7 +154,9 @@ inline double segment_box_sq(const Vector3& a, const Vector3& b, const Vector3& 
 
 /// Exact overlap of two placed shapes among Box, Sphere, Capsule. A Cylinder is treated as the
 /// capsule of the same radius and length, which contains it: conservative, never misses a hit.
+/// A pair with a Convex hull is tested by GJK, as exact as its header says.
 inline bool intersect(const PlacedShape& x, const PlacedShape& y) noexcept {
+  if (x.kind == ShapeKind::Convex || y.kind == ShapeKind::Convex) return gjk::intersect(x, y);
   auto rank = [](ShapeKind k) { return k == ShapeKind::Cylinder ? ShapeKind::Capsule : k; };
   const PlacedShape* a = &x;
   const PlacedShape* b = &y;

@@ -28,12 +28,14 @@ inline double distance(const Aabb& a, const Aabb& b) noexcept {
 
 struct PlacedShape {
   ShapeKind kind = ShapeKind::Box;
-  /// Box: half extents. Sphere: (r, r, r). Capsule, cylinder: (r, r, length / 2).
+  /// Box: half extents. Sphere: (r, r, r). Capsule, cylinder: (r, r, length / 2). Convex: the
+  /// half extents of its vertices' box in its own frame.
   Vector3 half = Vector3::Zero();
   double radius = 0;       ///< sphere, capsule, cylinder radius; 0 for a box
   double half_length = 0;  ///< capsule, cylinder: half of the length along local z
+  const ConvexHull* hull = nullptr;  ///< convex only; the Shape it was placed from owns it
   Matrix3 R = Matrix3::Identity();  ///< world_R_shape
-  Vector3 p = Vector3::Zero();      ///< world position of the shape's centre
+  Vector3 p = Vector3::Zero();      ///< world position of the shape's centre (a hull's frame origin)
   Aabb aabb;
 
   Isometry3 world_T_shape() const {
@@ -47,7 +49,9 @@ struct PlacedShape {
   Vector3 axis_end() const { return p + half_length * R.col(2); }
 };
 
-/// Places `s` at `world_T_shape` and computes its world AABB (tight for every kind).
+/// Places `s` at `world_T_shape` and computes its world AABB (tight for every primitive; for a hull,
+/// the world box around its own bounding box). The placed shape of a hull points at the hull: keep
+/// the Shape alive while it is used.
 inline PlacedShape place(const Shape& s, const Matrix3& R, const Vector3& p) noexcept {
   PlacedShape out;
   out.kind = kind_of(s);
@@ -85,6 +89,16 @@ inline PlacedShape place(const Shape& s, const Matrix3& R, const Vector3& p) noe
         ext[i] = out.half_length * std::abs(a[i]) +
                  c.radius * std::sqrt(std::max(0.0, 1.0 - a[i] * a[i]));
       break;
+    }
+    case ShapeKind::Convex: {
+      const ConvexHull& h = *std::get<Convex>(s).hull;
+      out.hull = &h;
+      out.half = h.aabb_half;
+      const Vector3 c = p + R * h.aabb_centre;
+      ext = R.cwiseAbs() * h.aabb_half;
+      out.aabb.lo = c - ext;
+      out.aabb.hi = c + ext;
+      return out;
     }
   }
   out.aabb.lo = p - ext;

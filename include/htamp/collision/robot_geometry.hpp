@@ -22,17 +22,27 @@
 
 namespace htamp::collision {
 
-/// Allows every pair of the geometry's frames whose bodies (kin joints) are equal or
-/// parent and child.
+/// Allows every pair of the geometry's frames whose bodies (kin joints) are equal, parent and
+/// child, or turn about one point: a body and the bodies below it through joints placed at the
+/// same point as the first (a spherical hip, shoulder or wrist: pelvis and thigh are neighbours).
 inline void allow_adjacent_bodies(RobotGeometry& g, const kin::Model& model) {
   std::vector<Index> frames;
   for (const LinkGeometry& l : g.links)
     if (std::find(frames.begin(), frames.end(), l.frame) == frames.end()) frames.push_back(l.frame);
+  // True when `ancestor` is the parent of `child`, or is reached from it through joints that sit
+  // at their parent's joint origin.
+  const auto neighbours = [&model](kin::JointId child, kin::JointId ancestor) {
+    for (kin::JointId k = child;;) {
+      const kin::JointId p = model.joint(k).parent;
+      if (p == ancestor) return true;
+      if (p <= 0 || model.joint(k).parent_T_joint.translation().norm() > 1e-9) return false;
+      k = p;
+    }
+  };
   for (std::size_t i = 0; i < frames.size(); ++i)
     for (std::size_t j = i + 1; j < frames.size(); ++j) {
       const kin::JointId a = model.frame(frames[i]).parent, b = model.frame(frames[j]).parent;
-      if (a == b || model.joint(a).parent == b || model.joint(b).parent == a)
-        g.allowed.allow(frames[i], frames[j]);
+      if (a == b || neighbours(a, b) || neighbours(b, a)) g.allowed.allow(frames[i], frames[j]);
     }
 }
 

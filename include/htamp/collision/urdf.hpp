@@ -6,6 +6,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,13 +19,18 @@
 
 namespace htamp::collision {
 
-/// Shapes of every <collision> of every link: boxes, cylinders and spheres; each on the frame
-/// `frame_of(link_name)` (a callable string -> Index). Meshes are skipped and their link names
-/// appended to `skipped` when given. Adjacent URDF links (parent and child of one joint) are
-/// allowed to touch.
+/// The shape that stands for a mesh of the URDF (given the <mesh filename="...">), e.g. the convex
+/// hull a robot ships for it. A URDF's meshes are skipped without one.
+using MeshShapes = std::function<Shape(const std::string& filename)>;
+
+/// Shapes of every <collision> of every link: boxes, cylinders and spheres, and meshes as
+/// `meshes` gives them; each on the frame `frame_of(link_name)` (a callable string -> Index), placed
+/// by its <origin>. Meshes without `meshes` are skipped and their link names appended to `skipped`
+/// when given. Adjacent URDF links (parent and child of one joint) are allowed to touch.
 template <class FrameOf>
 RobotGeometry robot_geometry_from_urdf(const urdf::ModelInterface& urdf, FrameOf&& frame_of,
-                                       std::vector<std::string>* skipped = nullptr) {
+                                       std::vector<std::string>* skipped = nullptr,
+                                       const MeshShapes& meshes = {}) {
   RobotGeometry g;
   for (const auto& [name, link] : urdf.links_) {
     if (!link) continue;
@@ -46,6 +52,12 @@ RobotGeometry robot_geometry_from_urdf(const urdf::ModelInterface& urdf, FrameOf
           shape = Cylinder{y.radius, y.length};
           break;
         }
+        case urdf::Geometry::MESH:
+          if (meshes) {
+            shape = meshes(static_cast<const urdf::Mesh&>(*c->geometry).filename);
+            break;
+          }
+          [[fallthrough]];
         default:
           if (skipped) skipped->push_back(name);
           continue;
@@ -68,10 +80,11 @@ RobotGeometry robot_geometry_from_urdf(const urdf::ModelInterface& urdf, FrameOf
 }
 
 /// Reads `urdf_path` and builds the link geometry on `model`'s frames (link names), with links
-/// adjacent in the URDF and in the kinematic tree allowed to touch. Throws htamp::Error when the
-/// file cannot be read or parsed, or a link with geometry has no frame in `model`.
+/// adjacent in the URDF and in the kinematic tree allowed to touch; meshes as `meshes` gives them.
+/// Throws htamp::Error when the file cannot be read or parsed, or a link with geometry has no
+/// frame in `model`.
 inline RobotGeometry load_robot_geometry(const std::string& urdf_path, const kin::Model& model,
-                                         std::vector<std::string>* skipped = nullptr) {
+                                         std::vector<std::string>* skipped = nullptr, const MeshShapes& meshes = {}) {
   std::ifstream in(urdf_path, std::ios::binary);
   HTAMP_CHECK(static_cast<bool>(in), "load_robot_geometry: cannot open '" + urdf_path + "'");
   std::ostringstream ss;
@@ -79,7 +92,7 @@ inline RobotGeometry load_robot_geometry(const std::string& urdf_path, const kin
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(ss.str());
   HTAMP_CHECK(urdf != nullptr, "load_robot_geometry: '" + urdf_path + "' is not a valid URDF");
   RobotGeometry g = robot_geometry_from_urdf(
-      *urdf, [&model](const std::string& link) { return model.frame_id(link); }, skipped);
+      *urdf, [&model](const std::string& link) { return model.frame_id(link); }, skipped, meshes);
   allow_adjacent_bodies(g, model);
   return g;
 }

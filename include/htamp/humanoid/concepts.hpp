@@ -25,6 +25,16 @@ namespace htamp::humanoid {
 /// hand beside the box, fingers in along the robot's heading) or "top" (from above).
 using BoxGrasps = std::vector<std::pair<std::string, Isometry3>>;
 
+/// How a hand frame is laid out, in that frame: `fingers` is the way the fingers point (into the
+/// box in a side grasp, the way the robot then faces); `top_facing` the axis the robot faces along
+/// in a top grasp (fingers down); `side_up` the axis that points up in the hand's side-grasp seeds
+/// (a side grasp rolled the other way needs the wrist turned half a circle from every seed).
+struct HandLayout {
+  Vector3 fingers = -Vector3::UnitZ();
+  Vector3 top_facing = Vector3::UnitX();
+  Vector3 side_up = Vector3::UnitY();
+};
+
 /// A type R (const r) models humanoid_robot when it models walking::walking_robot and:
 ///  1. `R::ArmIk` models ik::analytic_limb_ik, and `r.limbs` is the ik::HumanoidLimbs<R::LegIk,
 ///     R::ArmIk> of Algorithms 1 and 2: two legs and two arms, left then right; each arm places
@@ -33,8 +43,7 @@ using BoxGrasps = std::vector<std::pair<std::string, Isometry3>>;
 ///  3. `r.palm(Side)` is that hand's frame (the plan file's hand_pose frame), `r.palm_name(Side)`
 ///     its name (the seed file's hand_frame).
 ///  4. `r.box_grasps(height)`: how the hand holds an upright box of that full height (BoxGrasps);
-///     `r.side_grasp_up_sign(Side)`: the sign of (palm y . world up) that the hand's side-grasp
-///     seeds keep (a side grasp rolled the other way needs the wrist turned half a circle).
+///     `r.hand_layout(Side)`: that hand frame's layout (HandLayout).
 ///  5. `r.press_pose(point, yaw)`: the hand pose that presses a button at `point` downward.
 ///  6. `r.seeds`: the grasp seeds of Algorithm 2 (ik::SeedStore), for both hands.
 ///  7. `r.fixed_feet(base)` and `r.free_feet()`: the stance constraints of the IK with both soles
@@ -55,7 +64,7 @@ concept humanoid_robot =
       { r.palm(s) } -> std::convertible_to<Index>;
       { r.palm_name(s) } -> std::convertible_to<std::string_view>;
       { r.box_grasps(height) } -> std::convertible_to<BoxGrasps>;
-      { r.side_grasp_up_sign(s) } -> std::convertible_to<double>;
+      { r.hand_layout(s) } -> std::convertible_to<HandLayout>;
       { r.press_pose(point, yaw) } -> std::convertible_to<Isometry3>;
       { r.seeds } -> std::convertible_to<const ik::SeedStore&>;
       { r.fixed_feet(base) } -> std::convertible_to<ik::StanceConstraints>;

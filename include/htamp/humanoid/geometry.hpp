@@ -153,10 +153,10 @@ class HumanoidGeometry {
     }
     double yaw = uniform(rng, -pi, pi);
     if (grasp != static_cast<std::size_t>(-1)) {
-      // Turn the object so the robot, facing along the fingers (side grasps) or the palm's x axis
-      // (top grasps), faces `inward`.
+      // Turn the object so the robot, facing along the fingers (side grasps) or the hand's
+      // top-grasp facing axis, faces `inward`.
       const Matrix3 object_R_palm = rec_.grasps[grasp].palm_T_object.inverse().linear();
-      const Vector3 d = rec_.grasps[grasp].kind == "side" ? Vector3(-object_R_palm.col(2)) : Vector3(object_R_palm.col(0));
+      const Vector3 d = object_R_palm * facing_axis(grasp);
       yaw = std::atan2(inward.y(), inward.x()) - std::atan2(d.y(), d.x()) + uniform(rng, -0.2, 0.2);
     }
     const Pose2 planar = table.pose * Pose2{u, v, wrap_angle(yaw)};
@@ -208,6 +208,12 @@ class HumanoidGeometry {
     return from[uniform_index(rng, from.size())];
   }
 
+  /// The hand-frame axis the robot faces along when it makes grasp g.
+  Vector3 facing_axis(std::size_t g) const {
+    const humanoid::HandLayout a = robot_->hand_layout(hand_side_);
+    return rec_.grasps[g].kind == "side" ? a.fingers : a.top_facing;
+  }
+
   /// Whether grasp g of the object resting at pose p can be made by a robot standing outside the
   /// table (choose_grasp's criterion): side grasps keep the roll of the hand's seeds, and the way
   /// the robot faces (along the fingers for side grasps, the palm's x axis for top grasps) points
@@ -218,8 +224,8 @@ class HumanoidGeometry {
     const Pose2 local = table.pose.inverse() * planar_of(p.world_T_object);
     const Matrix3 world_R_palm = p.world_T_object.linear() * rec_.grasps[g].palm_T_object.inverse().linear();
     const bool side = rec_.grasps[g].kind == "side";
-    if (side && world_R_palm.col(1).z() * robot_->side_grasp_up_sign(hand_side_) < 0.5) return false;
-    const Vector3 heading = side ? Vector3(-world_R_palm.col(2)) : Vector3(world_R_palm.col(0));
+    if (side && (world_R_palm * robot_->hand_layout(hand_side_).side_up).z() < 0.5) return false;
+    const Vector3 heading = world_R_palm * facing_axis(g);
     const Pose2 h = Pose2{0, 0, table.pose.yaw}.inverse() * Pose2{heading.x(), heading.y(), 0};
     const double edges[4][3] = {{1, 0, local.x + 0.5 * table.size.x()}, {-1, 0, 0.5 * table.size.x() - local.x},
                                 {0, 1, local.y + 0.5 * table.size.y()}, {0, -1, 0.5 * table.size.y() - local.y}};

@@ -38,12 +38,14 @@ struct GeometryParams {
   int grasp_seeds = 5;
   /// The standing trajectories (walk-ready to a grasp or press and back, feet fixed): output
   /// resolution and the budget of the constrained RRT-connect behind a blocked straight path.
-  /// 0.09 rad and 18 mm between configurations, under the validator's 0.1 rad and 20 mm: the
-  /// standing planner is 3/4 of the planning time (perf), and its cost goes with the resolution.
+  /// 0.09 rad, 18 mm and 0.018 rad of pelvis turn between configurations, under the validator's
+  /// 0.1 rad, 20 mm and 0.02 rad: the standing planner is 3/4 of the planning time (perf), and its
+  /// cost goes with the resolution.
   walking::StandingParams standing = [] {
     walking::StandingParams p;
     p.max_joint_step = 0.09;
     p.max_pelvis_step = 0.018;
+    p.max_pelvis_turn = 0.018;
     return p;
   }();
   double placement_margin = 0.01;          ///< placed footprints keep this inside the table top

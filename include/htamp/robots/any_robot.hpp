@@ -10,13 +10,16 @@
 namespace htamp::drchubo {
 struct Robot;
 }
+namespace htamp::jvrc1 {
+struct Robot;
+}
 
 namespace htamp::robots {
 
 /// The names robot.model may give (htamp-scenario/1).
-inline constexpr std::array<std::string_view, 1> bundled_names{"drchubo"};
+inline constexpr std::array<std::string_view, 2> bundled_names{"drchubo", "jvrc1"};
 
 /// One loaded robot of any bundled kind (complete where robots/bundled.hpp is included).
-using AnyRobot = std::variant<drchubo::Robot>;
+using AnyRobot = std::variant<drchubo::Robot, jvrc1::Robot>;
 
 }  // namespace htamp::robots

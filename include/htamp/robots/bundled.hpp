@@ -13,16 +13,24 @@
 #include "htamp/kinematics/urdf.hpp"
 #include "htamp/robots/any_robot.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
+#include "htamp/robots/jvrc1/robot.hpp"
 
 namespace htamp::robots {
 
 /// Loads a scenario's robot: `model` is robot.model as written, `model_path` the path it names
-/// resolved against the scenario's folder ("" for a bundled name). Throws kin::UrdfError (a URDF
+/// resolved against the scenario's folder ("" for a bundled name); a URDF with the JVRC-1's joints is
+/// read as a JVRC-1, any other as a DRC-HUBO. Throws kin::UrdfError (a URDF
 /// that is not a variant of a bundled robot, naming the file and what does not fit) or
 /// htamp::Error (an unknown name, listing the bundled ones).
 inline std::unique_ptr<const AnyRobot> load_robot(const std::string& model, const std::string& model_path) {
-  if (!model_path.empty()) return std::make_unique<const AnyRobot>(std::in_place_type<drchubo::Robot>, model_path);
+  if (!model_path.empty()) {
+    // A variant of whichever bundled robot its joints name.
+    if (kin::load_urdf(model_path).has_joint(jvrc1::right_leg_joints[0]))
+      return std::make_unique<const AnyRobot>(std::in_place_type<jvrc1::Robot>, model_path);
+    return std::make_unique<const AnyRobot>(std::in_place_type<drchubo::Robot>, model_path);
+  }
   if (model == "drchubo") return std::make_unique<const AnyRobot>(std::in_place_type<drchubo::Robot>);
+  if (model == "jvrc1") return std::make_unique<const AnyRobot>(std::in_place_type<jvrc1::Robot>);
   std::string names;
   for (const std::string_view n : bundled_names) names += (names.empty() ? "\"" : ", \"") + std::string(n) + "\"";
   throw Error("no bundled robot is named \"" + model + "\" (bundled: " + names + "; or the path of a URDF file)");

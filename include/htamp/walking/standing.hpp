@@ -14,9 +14,9 @@
 // RRT-connect in the same coordinates (each state projected and checked) finds another.
 //
 // Resolution of the output: between consecutive configurations every joint (legs included) moves at
-// most max_joint_step (0.05 rad), the pelvis at most max_pelvis_step (0.01 m) and
-// max_joint_step in rotation; each configuration is checked, so the motion between them is checked
-// at that resolution.
+// most max_joint_step (0.05 rad), the pelvis at most max_pelvis_step (0.01 m) and max_pelvis_turn
+// (0.02 rad) in rotation; each configuration is checked, so the motion between them is checked at
+// that resolution.
 
 #include <algorithm>
 #include <array>
@@ -182,7 +182,7 @@ class StandingPlanner {
                   const StandingParams& params = {})
       : model_(&model), backend_(&backend), params_(params), proj_(model, std::move(legs), params),
         q_(model.nq()) {
-    HTAMP_CHECK(params.max_joint_step > 0 && params.max_pelvis_step > 0,
+    HTAMP_CHECK(params.max_joint_step > 0 && params.max_pelvis_step > 0 && params.max_pelvis_turn > 0,
                 "StandingPlanner: steps must be positive");
     pelvis_scale_ = params.max_joint_step / params.max_pelvis_step;
     std::vector<bool> is_leg(static_cast<std::size_t>(model.nq()), false);
@@ -292,7 +292,7 @@ class StandingPlanner {
   bool close_enough(const Eigen::Ref<const VectorX>& a, const Eigen::Ref<const VectorX>& b) const {
     const Step s = step_between(a, b);
     return s.joint <= params_.max_joint_step + 1e-12 && s.pelvis <= params_.max_pelvis_step + 1e-12 &&
-           s.pelvis_angle <= params_.max_joint_step + 1e-12;
+           s.pelvis_angle <= params_.max_pelvis_turn + 1e-12;
   }
 
  private:

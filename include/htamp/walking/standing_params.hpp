@@ -11,6 +11,7 @@ namespace htamp::walking {
 struct StandingParams {
   double max_joint_step = 0.05;   ///< [rad] between consecutive output configurations
   double max_pelvis_step = 0.01;  ///< [m] between consecutive output configurations
+  double max_pelvis_turn = 0.02;  ///< [rad] pelvis rotation between consecutive output configurations
   int balance_iterations = 8;     ///< pelvis steps of the projection's balance correction
   double balance_extra = 0.001;   ///< [m] the correction aims this much deeper than the margin
   double balance_gain = 1.4;      ///< pelvis shift per CoM shift needed (about 1 / the moved mass)

@@ -1,5 +1,6 @@
 #pragma once
-// PrimitiveBackend: boxes, spheres and capsules with exact closed-form tests and no FCL.
+// PrimitiveBackend: boxes, spheres and capsules with exact closed-form tests, convex hulls by
+// htamp's GJK (collision/gjk.hpp), and no FCL.
 // Cylinders are tested as the capsule of the same radius and length (which contains them), so a
 // cylinder can give a false hit near its rims, never a missed one.
 

@@ -64,10 +64,12 @@ inline std::vector<std::pair<std::string, Isometry3>> box_grasps(double height, 
   return out;
 }
 
-/// The sign of (palm y . world up) in the bundled side-grasp seeds of each hand: the left palm's y
-/// axis points down, the right's up (thumb side down, fingers forward). A side grasp rolled the other
-/// way needs the wrist turned half a circle from every seed.
-inline double side_grasp_up_sign(Side s) { return s == Side::left ? -1.0 : 1.0; }
+/// The palm frame's layout: the fingers along -z; in a top grasp the robot faces along x (fingers
+/// away from it, the thumbs toward it); in the bundled side-grasp seeds the left palm's y axis
+/// points down, the right's up.
+inline humanoid::HandLayout hand_layout(Side s) {
+  return {-Vector3::UnitZ(), Vector3::UnitX(), s == Side::left ? Vector3(-Vector3::UnitY()) : Vector3(Vector3::UnitY())};
+}
 
 /// The palm pose that presses a button at `world_p` downward, fingers down, turned `yaw`.
 inline Isometry3 press_pose(const Vector3& world_p, double yaw) {
@@ -201,7 +203,7 @@ struct Robot {
   Index palm(Side s) const { return s == Side::left ? l_palm : r_palm; }                  // h3
   std::string_view palm_name(Side s) const { return palm_frame(s); }                      // h3
   static humanoid::BoxGrasps box_grasps(double height) { return drchubo::box_grasps(height); }  // h4
-  static double side_grasp_up_sign(Side s) { return drchubo::side_grasp_up_sign(s); }     // h4
+  static humanoid::HandLayout hand_layout(Side s) { return drchubo::hand_layout(s); }             // h4
   static Isometry3 press_pose(const Vector3& p, double yaw) { return drchubo::press_pose(p, yaw); }  // h5
   static double walking_height() { return drchubo::walking_height; }                      // h9
 

@@ -1,0 +1,131 @@
+#pragma once
+// The bundled JVRC-1: loading the project's URDF (data/robots/jvrc1/jvrc1.urdf: the reference model
+// with the fingers fixed open, data/robots/jvrc1/README.md), its named frames, chains, sole contact
+// rectangle and the walk-ready stance.
+
+#include <array>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "htamp/core/types.hpp"
+#include "htamp/kinematics/algorithms.hpp"
+#include "htamp/kinematics/model.hpp"
+#include "htamp/kinematics/urdf.hpp"
+
+#ifndef HTAMP_DATA_DIR
+#define HTAMP_DATA_DIR "data"
+#endif
+
+namespace htamp::jvrc1 {
+
+/// The sole rectangle of rsdf/*_ANKLE_P_S.rsdf: 0.20 x 0.08 m centred on the sole frame.
+struct SoleRectangle {
+  double x_min, x_max, y_min, y_max;
+};
+inline constexpr SoleRectangle sole_rectangle{-0.10, 0.10, -0.04, 0.04};
+
+// Frame names added by load_model().
+inline constexpr std::string_view left_sole_frame = "l_sole", right_sole_frame = "r_sole";
+inline constexpr std::string_view left_hand_frame = "l_gripper", right_hand_frame = "r_gripper";
+inline constexpr std::string_view pelvis_frame = "PELVIS_S", torso_frame = "WAIST_R_S";
+
+/// Joint chains, root to tip: legs from the pelvis to the ankle pitch (then the sole frame), arms
+/// from the waist-roll link to the wrist yaw (then the gripper frame).
+inline constexpr std::array<std::string_view, 6> left_leg_joints{"L_HIP_P", "L_HIP_R", "L_HIP_Y", "L_KNEE", "L_ANKLE_R", "L_ANKLE_P"};
+inline constexpr std::array<std::string_view, 6> right_leg_joints{"R_HIP_P", "R_HIP_R", "R_HIP_Y", "R_KNEE", "R_ANKLE_R", "R_ANKLE_P"};
+inline constexpr std::array<std::string_view, 7> left_arm_joints{"L_SHOULDER_P", "L_SHOULDER_R", "L_SHOULDER_Y", "L_ELBOW_P",
+                                                                 "L_ELBOW_Y", "L_WRIST_R", "L_WRIST_Y"};
+inline constexpr std::array<std::string_view, 7> right_arm_joints{"R_SHOULDER_P", "R_SHOULDER_R", "R_SHOULDER_Y", "R_ELBOW_P",
+                                                                  "R_ELBOW_Y", "R_WRIST_R", "R_WRIST_Y"};
+inline constexpr std::array<std::string_view, 3> torso_joints{"WAIST_Y", "WAIST_P", "WAIST_R"};
+inline constexpr std::array<std::string_view, 3> neck_joints{"NECK_Y", "NECK_R", "NECK_P"};
+
+/// The sole frames (rsdf/*_ANKLE_P_S.rsdf): the centre of the sole rectangle in the ankle-pitch link.
+inline Isometry3 ankle_T_sole() {
+  Isometry3 T = Isometry3::Identity();
+  T.translation() = Vector3(0.030310330912470818, -0.001216750591993332, -0.10773589462041855);
+  return T;
+}
+/// The gripper surfaces (rsdf/r_wrist.rsdf, rsdf/l_wrist.rsdf) in the wrist-yaw link (r_wrist and
+/// l_wrist sit at its origin): 9.5 cm down the hand, rolled 3.14 rad (as the file says) so that the
+/// frame's z points out along the fingers and its y across the jaw.
+inline Isometry3 wrist_T_gripper(Side s) {
+  Isometry3 T = Isometry3::Identity();
+  T.linear() = Eigen::AngleAxisd(3.14, Vector3::UnitX()).toRotationMatrix();
+  T.translation() = Vector3(0, s == Side::left ? -0.0085 : 0.0085, -0.095);
+  return T;
+}
+
+/// Directory of the bundled data: $HTAMP_DATA_DIR when set, else the compiled-in HTAMP_DATA_DIR.
+inline std::string data_dir() {
+  const char* env = std::getenv("HTAMP_DATA_DIR");
+  return (env && *env) ? std::string(env) : std::string(HTAMP_DATA_DIR);
+}
+/// Path of the bundled URDF, and of the folder of the links' convex hulls.
+inline std::string urdf_path() { return data_dir() + "/robots/jvrc1/jvrc1.urdf"; }
+inline std::string hull_dir() { return data_dir() + "/robots/jvrc1/convex"; }
+
+/// Checks that a model loaded from `path` has what the JVRC-1 planners name: the limb, torso and
+/// neck joints, the pelvis, waist, ankle and wrist links. Throws kin::UrdfError naming the file and
+/// the first joint or link that is missing.
+inline void require_jvrc1_structure(const kin::Model& model, const std::string& path) {
+  const auto joints = [&](const auto& names) {
+    for (const std::string_view n : names)
+      if (!model.has_joint(n)) throw kin::UrdfError(path + ": joint '" + std::string(n) + "': missing (a JVRC-1 model needs it)");
+  };
+  joints(left_leg_joints);
+  joints(right_leg_joints);
+  joints(left_arm_joints);
+  joints(right_arm_joints);
+  joints(torso_joints);
+  joints(neck_joints);
+  for (const std::string_view link : {pelvis_frame, torso_frame, std::string_view("L_ANKLE_P_S"), std::string_view("R_ANKLE_P_S"),
+                                      std::string_view("L_WRIST_Y_S"), std::string_view("R_WRIST_Y_S")})
+    if (!model.has_frame(link)) throw kin::UrdfError(path + ": link '" + std::string(link) + "': missing (a JVRC-1 model needs it)");
+}
+
+/// A JVRC-1 description read from `path`, with a floating base (root link base_link = PELVIS_S)
+/// and the sole and gripper frames. Throws kin::UrdfError naming the file and what is wrong.
+inline kin::Model load_model_from(const std::string& path, kin::RootJoint root = kin::RootJoint::Floating) {
+  kin::Model m = kin::load_urdf(path, root);
+  require_jvrc1_structure(m, path);
+  kin::ModelBuilder b(std::move(m));
+  const kin::Model& c = b.current();
+  b.add_frame_relative(std::string(left_sole_frame), c.frame_id("L_ANKLE_P_S"), ankle_T_sole());
+  b.add_frame_relative(std::string(right_sole_frame), c.frame_id("R_ANKLE_P_S"), ankle_T_sole());
+  b.add_frame_relative(std::string(left_hand_frame), c.frame_id("L_WRIST_Y_S"), wrist_T_gripper(Side::left));
+  b.add_frame_relative(std::string(right_hand_frame), c.frame_id("R_WRIST_Y_S"), wrist_T_gripper(Side::right));
+  return b.build();
+}
+inline kin::Model load_model(kin::RootJoint root = kin::RootJoint::Floating) { return load_model_from(urdf_path(), root); }
+
+/// Sets the named joints of q (by joint name) to the given values.
+template <std::size_t N>
+inline void set_joints(const kin::Model& model, Eigen::Ref<VectorX> q, const std::array<std::string_view, N>& names,
+                       const std::array<double, N>& values) {
+  for (std::size_t i = 0; i < N; ++i) q[model.idx_q(names[i])] = values[i];
+}
+
+/// The walk-ready posture: legs crouched (hip pitch -0.35, knee 0.75, the ankle pitch that levels
+/// the sole), arms hanging a little out from the hips (shoulder roll 0.15 rad, elbows bent 0.35 rad)
+/// so that the hands, or a held block, clear the thighs; the pelvis above the origin at the height
+/// that puts both soles on z = 0. Needs a floating base.
+inline VectorX walk_ready(const kin::Model& model) {
+  HTAMP_CHECK(model.has_floating_base(), "jvrc1::walk_ready needs a floating-base model");
+  VectorX q = kin::neutral(model);
+  // With the knee and ankle x offsets the shank is not along the knee-ankle line: the ankle pitch
+  // that levels the sole is -(hip + knee), since all three pitch axes are parallel.
+  set_joints<6>(model, q, left_leg_joints, {-0.35, 0, 0, 0.75, 0, -0.40});
+  set_joints<6>(model, q, right_leg_joints, {-0.35, 0, 0, 0.75, 0, -0.40});
+  set_joints<7>(model, q, left_arm_joints, {0, 0.15, 0, -0.35, 0, 0, 0});
+  set_joints<7>(model, q, right_arm_joints, {0, -0.15, 0, -0.35, 0, 0, 0});
+  kin::Data data(model);
+  kin::forward_kinematics(model, data, q);
+  const double zl = kin::frame_placement(model, data, model.frame_id(left_sole_frame)).translation().z();
+  const double zr = kin::frame_placement(model, data, model.frame_id(right_sole_frame)).translation().z();
+  q[2] = -0.5 * (zl + zr);
+  return q;
+}
+
+}  // namespace htamp::jvrc1

@@ -1,0 +1,231 @@
+#pragma once
+// The bundled JVRC-1, ready for planning: the kinematic model, the closed-form limb IK bound to the
+// model's frames (spherical hip and two-axis ankle; spherical shoulder and wrist with 4 mm elbow
+// offsets: the generic solvers of ik/limb/ take those offsets exactly), the links' convex hulls,
+// the walk-ready stance, stance constraints for the whole-body IK, the gripper's grasps and the seeds.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "htamp/collision/qhull_file.hpp"
+#include "htamp/collision/robot_geometry.hpp"
+#include "htamp/collision/urdf.hpp"
+#include "htamp/constraints/support_polygon.hpp"
+#include "htamp/humanoid/concepts.hpp"
+#include "htamp/ik/limb/chain.hpp"
+#include "htamp/ik/limb/spherical_arm.hpp"
+#include "htamp/ik/limb/spherical_leg.hpp"
+#include "htamp/ik/seed_store.hpp"
+#include "htamp/ik/stance_check.hpp"
+#include "htamp/ik/whole_body_ik.hpp"
+#include "htamp/kinematics/kinematics.hpp"
+#include "htamp/robots/detail/biped_stance.hpp"
+#include "htamp/robots/jvrc1/model.hpp"
+#include "htamp/walking/concepts.hpp"
+
+namespace htamp::jvrc1 {
+
+/// Where a gripped box's centre lies along the gripper frame's z (out along the fingers): the
+/// fingers, fixed open as a parallel jaw 6 cm wide, hold a 5 cm block 3.5 cm beyond the gripper
+/// surface, clear of the palm.
+inline constexpr double grip_depth = 0.035;
+
+/// The gripper's grasps of an upright box of height `height`, gripper_T_object: side grasps at
+/// `side_yaws` angles about the box's vertical axis (fingers horizontal into the box, the jaw
+/// closing horizontally), each in two roll variants, and top grasps (fingers down) at `top_yaws`.
+inline std::vector<std::pair<std::string, Isometry3>> box_grasps(double height, int side_yaws = 16, int top_yaws = 16) {
+  std::vector<std::pair<std::string, Isometry3>> out;
+  for (int i = 0; i < side_yaws; ++i) {
+    const double th = 2.0 * pi * i / side_yaws;
+    const Vector3 z(std::cos(th), std::sin(th), 0);  // the fingers' direction, into the box
+    for (const double s : {1.0, -1.0}) {
+      const Vector3 y = s * Vector3(-std::sin(th), std::cos(th), 0);
+      Isometry3 object_T_hand = Isometry3::Identity();
+      object_T_hand.linear() << y.cross(z), y, z;
+      object_T_hand.translation() = -grip_depth * z;
+      out.emplace_back("side", object_T_hand.inverse());
+    }
+  }
+  for (int i = 0; i < top_yaws; ++i) {
+    const double th = 2.0 * pi * i / top_yaws;
+    const Vector3 x(std::cos(th), std::sin(th), 0), z(0, 0, -1);  // fingers down
+    Isometry3 object_T_hand = Isometry3::Identity();
+    object_T_hand.linear() << x, z.cross(x), z;
+    // The block's top 1 cm beyond the gripper surface: the fingertips reach 5.5 cm down its sides.
+    object_T_hand.translation() = Vector3(0, 0, 0.5 * height + 0.01);
+    out.emplace_back("top", object_T_hand.inverse());
+  }
+  return out;
+}
+
+/// The gripper frame's axes: the fingers point along +z; in a side grasp the hands' seeds keep x
+/// up (right) or down (left), the thumbs toward the body; in a top grasp the robot faces along x.
+inline humanoid::HandLayout hand_layout(Side s) {
+  return {Vector3::UnitZ(), Vector3::UnitX(), s == Side::left ? Vector3(-Vector3::UnitX()) : Vector3(Vector3::UnitX())};
+}
+
+/// The gripper pose that presses a button at `world_p` downward, fingers down, facing `yaw`: the
+/// gripper surface at the point, the open fingers straddling it.
+inline Isometry3 press_pose(const Vector3& world_p, double yaw) {
+  Isometry3 T = Isometry3::Identity();
+  const Vector3 x(std::cos(yaw), std::sin(yaw), 0), z(0, 0, -1);
+  T.linear() << x, z.cross(x), z;
+  T.translation() = world_p + Vector3(0, 0, 0.005);
+  return T;
+}
+
+/// The JVRC-1's step limits: its stance width is twice the 0.096 m hip offset; steps as short as
+/// the DRC-HUBO's keep the walking volume shallow; the 0.08 m wide soles keep a 1 cm gap when the
+/// trailing foot closes in by max_lateral. Validation bounds are looser than the generation limits.
+inline walking::FootstepParams footstep_params() {
+  walking::FootstepParams p;
+  p.stance_width = 0.192;
+  p.max_forward = 0.15;
+  p.max_backward = 0.12;
+  p.max_lateral = 0.025;
+  p.max_turn = 0.20;
+  p.sole_x_min = sole_rectangle.x_min;
+  p.sole_x_max = sole_rectangle.x_max;
+  p.sole_y_min = sole_rectangle.y_min;
+  p.sole_y_max = sole_rectangle.y_max;
+  p.rel_x_min = -0.26;
+  p.rel_x_max = 0.52;
+  p.rel_y_min = 0.12;
+  p.rel_y_max = 0.40;
+  p.rel_yaw_max = 0.62;
+  return p;
+}
+
+/// The height of the walking volume as the validator extrudes a plan's walking geometry (m):
+/// above the head at walk-ready.
+inline constexpr double walking_height = 1.8;
+
+/// The links' collision geometry: each mesh of the URDF replaced by its convex hull
+/// (`<hull_dir>/<mesh name>-ch.txt`, placed by the <collision> origin); adjacent bodies allowed to
+/// touch, and the pairs that touch at walk-ready (joint housings) allowed.
+inline collision::RobotGeometry load_geometry(const std::string& urdf, const kin::Model& m, const VectorX& walk_ready_q) {
+  const std::string dir = hull_dir();
+  collision::RobotGeometry g = collision::load_robot_geometry(urdf, m, nullptr, [&dir](const std::string& mesh) {
+    const auto slash = mesh.find_last_of('/');
+    std::string stem = mesh.substr(slash == std::string::npos ? 0 : slash + 1);
+    stem = stem.substr(0, stem.find_last_of('.'));
+    return collision::Shape(collision::read_qhull_hull(dir + "/" + stem + "-ch.txt"));
+  });
+  kin::Data d(m);
+  kin::forward_kinematics(m, d, walk_ready_q);
+  collision::allow_pairs_colliding_at(g, d.world_T_frame);
+  return g;
+}
+
+/// Everything the planners need of the JVRC-1. Build once (loads the URDF and the hulls, generates
+/// seeds); immutable afterwards. `Robot(path)` reads a variant of the model and throws
+/// kin::UrdfError naming the file and what does not fit.
+// The numbers in the comments are the requirements of walking::walking_robot (w) and
+// humanoid::humanoid_robot (h).
+struct Robot {
+  using LegIk = ik::SphericalLegIk;  // w1
+  using ArmIk = ik::SphericalArmIk;  // h1
+
+  kin::Model model;  // w2
+  std::unique_ptr<LegIk> left_leg, right_leg;
+  std::unique_ptr<ArmIk> left_arm, right_arm;
+  ik::HumanoidLimbs<LegIk, ArmIk> limbs;  // w3, h1
+  collision::RobotGeometry geometry;      // w6
+  VectorX walk_ready_q;                   // w5
+  Index l_sole = 0, r_sole = 0, l_hand = 0, r_hand = 0, pelvis = 0, torso = 0;  // pelvis: h2
+  ik::SeedStore seeds;                    // h6
+
+  Robot() : Robot(urdf_path()) {}
+  explicit Robot(const std::string& urdf) : model(load_model_from(urdf)) {
+    try {
+      build(urdf);
+    } catch (const kin::UrdfError&) {
+      throw;
+    } catch (const Error& e) {
+      throw kin::UrdfError(urdf + ": not usable as a JVRC-1: " + e.what());
+    }
+  }
+
+  static std::string_view name() { return "jvrc1"; }                                    // h10
+  Index sole_frame(Side s) const { return s == Side::left ? l_sole : r_sole; }           // w4
+  static constraints::SoleRectangle sole_rectangle(Side) {                               // w4
+    return {jvrc1::sole_rectangle.x_min, jvrc1::sole_rectangle.x_max, jvrc1::sole_rectangle.y_min, jvrc1::sole_rectangle.y_max};
+  }
+  static walking::FootstepParams footstep_params() { return jvrc1::footstep_params(); }  // w7
+  Index palm(Side s) const { return s == Side::left ? l_hand : r_hand; }                 // h3
+  std::string_view palm_name(Side s) const { return s == Side::left ? left_hand_frame : right_hand_frame; }  // h3
+  static humanoid::BoxGrasps box_grasps(double height) { return jvrc1::box_grasps(height); }              // h4
+  static humanoid::HandLayout hand_layout(Side s) { return jvrc1::hand_layout(s); }                            // h4
+  static Isometry3 press_pose(const Vector3& p, double yaw) { return jvrc1::press_pose(p, yaw); }        // h5
+  static double walking_height() { return jvrc1::walking_height; }                                      // h9
+
+  VectorX at_base(const Pose2& base, const VectorX& q) const { return stance_.at_base(base, q); }
+  VectorX walk_ready_at(const Pose2& base) const { return stance_.at_base(base, walk_ready_q); }    // h8
+  ik::StanceConstraints fixed_feet(const Pose2& base) const { return stance_.fixed_feet(base); }    // h7
+  ik::StanceConstraints free_feet() const { return stance_.free_feet(); }                           // h7
+  Pose2 stance_of(kin::Data& d, const VectorX& q) const { return stance_.stance_of(model, d, q); }  // h8
+
+ private:
+  robots::detail::BipedStance stance_;
+
+  void build(const std::string& urdf) {
+    const auto& m = model;
+    l_sole = m.frame_id(left_sole_frame);
+    r_sole = m.frame_id(right_sole_frame);
+    l_hand = m.frame_id(left_hand_frame);
+    r_hand = m.frame_id(right_hand_frame);
+    pelvis = m.frame_id(pelvis_frame);
+    torso = m.frame_id(torso_frame);
+    left_leg = std::make_unique<LegIk>(ik::limb_chain_from_model(m, pelvis_frame, left_leg_joints, left_sole_frame));
+    right_leg = std::make_unique<LegIk>(ik::limb_chain_from_model(m, pelvis_frame, right_leg_joints, right_sole_frame));
+    left_arm = std::make_unique<ArmIk>(ik::limb_chain_from_model(m, torso_frame, left_arm_joints, left_hand_frame));
+    right_arm = std::make_unique<ArmIk>(ik::limb_chain_from_model(m, torso_frame, right_arm_joints, right_hand_frame));
+    limbs.legs = {{left_leg.get(), pelvis, l_sole}, {right_leg.get(), pelvis, r_sole}};
+    limbs.arms = {{left_arm.get(), torso, l_hand}, {right_arm.get(), torso, r_hand}};
+    const constraints::SoleRectangle rect = sole_rectangle(Side::left);
+    stance_ = robots::detail::BipedStance::from_posture(m, walk_ready(m), l_sole, r_sole, {rect, rect});
+    walk_ready_q = stance_.walk_ready_q;
+    geometry = load_geometry(urdf, m, walk_ready_q);
+    make_seeds();
+  }
+
+  // Seeds like the paper's Fig. 5: for each hand, side grasps (fingers forward, the jaw closing
+  // horizontally) and top grasps (fingers down) at table heights 0.6 to 1.1 m, solved once from
+  // walk-ready by Algorithm 1.
+  void make_seeds() {
+    std::vector<ik::GraspSeedSpec> specs;
+    for (const Side s : {Side::left, Side::right}) {
+      const double y = s == Side::left ? 0.22 : -0.22;
+      const std::string hand = s == Side::left ? "left" : "right";
+      const humanoid::HandLayout layout = hand_layout(s);
+      for (int k = 0; k <= 5; ++k) {
+        const double z = 1.1 - 0.1 * k;
+        const std::string h = std::to_string(static_cast<int>(std::lround(z * 100)));
+        Isometry3 side = Isometry3::Identity();
+        // Fingers forward, the seed's up axis (layout.side_up) up.
+        const Vector3 fz = Vector3::UnitX(), up = Vector3::UnitZ();
+        const Vector3 fx = layout.side_up.x() > 0 ? up : Vector3(-up);
+        side.linear() << fx, fz.cross(fx), fz;
+        for (const double reach : {0.60, 0.52, 0.42}) {
+          side.translation() = Vector3(reach, y, z);
+          specs.push_back({hand + "_side_" + h + "_" + std::to_string(static_cast<int>(reach * 100)), std::string(palm_name(s)), side});
+        }
+        for (const double reach : {0.58, 0.50, 0.40}) {
+          const Isometry3 top = press_pose(Vector3(reach, y, z - 0.005), 0.0);
+          specs.push_back({hand + "_top_" + h + "_" + std::to_string(static_cast<int>(reach * 100)), std::string(palm_name(s)), top});
+        }
+      }
+    }
+    ik::WholeBodyIkData<kin::Model> d(model);
+    seeds = ik::make_grasp_seeds(model, limbs, fixed_feet(Pose2{}), pelvis, walk_ready_q, specs, d);
+    seeds.add({"left_walk_ready", std::string(left_hand_frame), walk_ready_q});
+    seeds.add({"right_walk_ready", std::string(right_hand_frame), walk_ready_q});
+  }
+};
+
+static_assert(walking::walking_robot<Robot>);
+static_assert(humanoid::humanoid_robot<Robot>);
+
+}  // namespace htamp::jvrc1
