@@ -25,6 +25,7 @@
 
 #include "../tests/ik/drchubo_fixture.hpp"
 #include "htamp/backends/fcl/backend.hpp"
+#include "htamp/ik/hierarchy_fallback.hpp"
 #include "htamp/robots/jvrc1/robot.hpp"
 #include "programs.hpp"
 #include "support/report.hpp"
@@ -175,25 +176,31 @@ int run_jvrc1(const std::string& targets_file) {
   c.feet[0].region = constraints::make_tsr(pose_of(j["left_sole"]), Isometry3::Identity(), constraints::Bounds::Zero());
   c.feet[1].region = constraints::make_tsr(pose_of(j["right_sole"]), Isometry3::Identity(), constraints::Bounds::Zero());
   ik::WholeBodyIkData<kin::Model> d(r.model);
-  std::vector<double> times;
-  std::map<std::string, int> why;
-  int solved = 0, n = 0;
-  for (const auto& t : j["right_palm_targets"]) {
-    c.hand = ik::HandConstraint{r.r_hand, pose_of(t)};
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto q = ik::solve_whole_body_ik_for_grasp(r.model, r.limbs, c, stance, d);
-    times.push_back(us_since(t0));
-    ++n;
-    if (q) ++solved;
-    else ++why[ik::to_string(d.stats.report.failure)];
-  }
+  ik::HierarchyFallbackData h;
   bench::figure("ik_robot", "jvrc1");
   bench::figure("ik_fixed_feet_targets", targets_file);
-  bench::figure("ik_fixed_feet_count", static_cast<double>(n));
-  bench::figure("ik_fixed_feet_success", static_cast<double>(solved) / n);
-  bench::figure("ik_fixed_feet_median_us", bench::median(times));
-  bench::figure("ik_fixed_feet_p90_us", bench::quantile(times, 0.9));
-  for (const auto& [k, v] : why) std::printf("ik_fixed_feet_failures_%s=%d\n", k.c_str(), v);
+  // The pipeline's solve (Algorithm 1, the prioritized hierarchy behind it), then Algorithm 1 alone.
+  for (const bool fallback : {true, false}) {
+    std::vector<double> times;
+    std::map<std::string, int> why;
+    int solved = 0, n = 0;
+    for (const auto& t : j["right_palm_targets"]) {
+      c.hand = ik::HandConstraint{r.r_hand, pose_of(t)};
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto q = fallback ? ik::solve_grasp_ik_with_fallback(r.model, r.limbs, c, stance, d, h)
+                              : ik::solve_whole_body_ik_for_grasp(r.model, r.limbs, c, stance, d);
+      times.push_back(us_since(t0));
+      ++n;
+      if (q) ++solved;
+      else ++why[ik::to_string(d.stats.report.failure)];
+    }
+    const std::string pf = fallback ? "ik_fixed_feet" : "ik_fixed_feet_alg1_only";
+    if (fallback) bench::figure("ik_fixed_feet_count", static_cast<double>(n));
+    bench::figure((pf + "_success").c_str(), static_cast<double>(solved) / n);
+    bench::figure((pf + "_median_us").c_str(), bench::median(times));
+    bench::figure((pf + "_p90_us").c_str(), bench::quantile(times, 0.9));
+    for (const auto& [k, v] : why) std::printf("%s_failures_%s=%d\n", pf.c_str(), k.c_str(), v);
+  }
   return 0;
 }
 
@@ -229,6 +236,7 @@ int main(int argc, char** argv) {
   // --- 1. fixed feet ---
   const FixedFeetProblem prob = targets_file.empty() ? generate_problem(r, 200, rng) : load_problem(r, targets_file);
   ik::WholeBodyIkData<kin::Model> d(r.model);
+  ik::HierarchyFallbackData fallback;
   ik::StanceConstraints c = r.fixed_feet(prob.left, prob.right);
   // The defaults, then the paper's Alg. 1 to the letter (CoM always to the centre, loop until the
   // step vanishes), then DLS alone (no closed forms), for comparison.
@@ -249,10 +257,13 @@ int main(int argc, char** argv) {
     times.clear();
     solved = 0;
     why.clear();
+    const bool pf_is_default = std::string(prefix) == "ik_fixed_feet";
     for (const Isometry3& T : prob.targets) {
       c.hand = ik::HandConstraint{r.r_palm, T};
       const auto t0 = std::chrono::steady_clock::now();
-      const auto q = ik::solve_whole_body_ik_for_grasp(r.model, r.limbs, c, prob.stance, d, params);
+      // The defaults row is the pipeline's solve: Algorithm 1 with the prioritized hierarchy behind it.
+      const auto q = pf_is_default ? ik::solve_grasp_ik_with_fallback(r.model, r.limbs, c, prob.stance, d, fallback, params)
+                                   : ik::solve_whole_body_ik_for_grasp(r.model, r.limbs, c, prob.stance, d, params);
       times.push_back(us_since(t0));
       if (q) ++solved;
       else ++why[ik::to_string(d.stats.report.failure)];

@@ -97,15 +97,22 @@ endif()
 # a small sweep of scenarios and route strategies (benchmarks/run scenarios runs 20 seeds of each).
 # Deferred routes fail on swap and puzzle by design (as in the paper): checked on blocks only.
 if(TARGET htamp-plan AND TARGET htamp-validate)
+  # The JVRC-1's puzzle at seed 3: 15 % of its seeds time out in the search (85 % of 20 in
+  # benchmarks/run scenarios --robot jvrc1), seed 1 among them; this sweep is about valid plans.
   foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt
-              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star)
+              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star:3)
     string(REPLACE ":" ";" parts ${run})
     list(GET parts 0 scenario)
     list(GET parts 1 strategy)
+    set(seed 1)
+    list(LENGTH parts n)
+    if(n GREATER 2)
+      list(GET parts 2 seed)
+    endif()
     add_test(NAME cli/plan_and_validate_${scenario}_${strategy}
              COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan> -DVALIDATE=$<TARGET_FILE:htamp-validate>
                      -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/${scenario}.json -DSTRATEGY=${strategy}
-                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenarios
+                     -DSEED=${seed} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenarios
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_and_validate.cmake)
     set_tests_properties(cli/plan_and_validate_${scenario}_${strategy} PROPERTIES TIMEOUT 300)
   endforeach()

@@ -3,6 +3,8 @@
 // balanced, free of self-collision) and its grasp seeds.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,7 @@
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/random.hpp"
+#include "htamp/ik/hierarchy_fallback.hpp"
 #include "htamp/ik/stance_check.hpp"
 #include "htamp/robots/jvrc1/robot.hpp"
 #include "programs.hpp"
@@ -124,4 +127,29 @@ TEST_CASE("the JVRC-1's grasp seeds cover both hands", "[jvrc1][seeds]") {
   for (const auto& s : robot().seeds.seeds()) (s.hand_frame == jvrc1::left_hand_frame ? left : right)++;
   CHECK(left >= 20);
   CHECK(right >= 20);
+}
+
+TEST_CASE("the prioritized hierarchy behind Algorithm 1 solves the JVRC-1's far targets", "[jvrc1][ik]") {
+  const jvrc1::Robot& r = robot();
+  // The benchmark's fixed target set (benchmarks/data/, beside tests/).
+  std::ifstream in(std::string(HTAMP_TEST_DATA_DIR) + "/../../benchmarks/data/jvrc1_ik_targets.json");
+  REQUIRE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ik::StanceConstraints c = r.fixed_feet(Pose2{});
+  ik::WholeBodyIkData<kin::Model> d(r.model);
+  ik::HierarchyFallbackData h;
+  kin::Data kd(r.model);
+  int alone = 0, with = 0, n = 0;
+  for (const auto& t : j["right_palm_targets"]) {
+    c.hand = ik::HandConstraint{r.r_hand, isometry_from_xyz_wxyz(t[0], t[1], t[2], t[3], t[4], t[5], t[6])};
+    ++n;
+    if (ik::solve_whole_body_ik_for_grasp(r.model, r.limbs, c, r.walk_ready_q, d)) ++alone;
+    const auto q = ik::solve_grasp_ik_with_fallback(r.model, r.limbs, c, r.walk_ready_q, d, h);
+    if (!q) continue;
+    REQUIRE(ik::check_stance_constraints(r.model, kd, c, *q).ok());
+    ++with;
+  }
+  REQUIRE(n == 200);
+  CHECK(alone < 190);        // Algorithm 1 alone runs out of iterations on the far, high targets
+  CHECK(with >= 198);        // with the hierarchy behind it, 99 %
 }

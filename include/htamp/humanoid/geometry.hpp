@@ -29,6 +29,7 @@
 #include "htamp/humanoid/records.hpp"
 #include "htamp/humanoid/world.hpp"
 #include "htamp/io/plan.hpp"
+#include "htamp/ik/hierarchy_fallback.hpp"
 #include "htamp/ik/localized_ik.hpp"
 #include "htamp/ik/stance_check.hpp"
 #include "htamp/ik/whole_body_ik.hpp"
@@ -313,7 +314,7 @@ class HumanoidGeometry {
       }
       ik::StanceConstraints fixed = robot_->fixed_feet(base);
       fixed.hand = free.hand;
-      q = ik::solve_whole_body_ik_for_grasp(robot_->model, robot_->limbs, fixed, *q_free, ik_, {}, self_collision);
+      q = ik::solve_grasp_ik_with_fallback(robot_->model, robot_->limbs, fixed, *q_free, ik_, ik_fallback_, {}, self_collision);
       if (params_.trace) std::fprintf(stderr, "  fixed: %s\n", q ? ik::check_stance_constraints(robot_->model, kin_, fixed, *q, self_collision).describe().c_str() : ("nores " + ik_.stats.report.describe()).c_str());
       if (q && ik::check_stance_constraints(robot_->model, kin_, fixed, *q, self_collision).ok()) break;
       q.reset();
@@ -676,6 +677,7 @@ class HumanoidGeometry {
   const ik::SeedStore* seeds_;  ///< params_.seeds or the robot's
   kin::Data kin_;
   ik::WholeBodyIkData<kin::Model> ik_;
+  ik::HierarchyFallbackData ik_fallback_;  // the fixed-feet solve's prioritized fallback
   ScenarioWorld<Backend> world_;
   walking::FootstepParams footsteps_;
   double link_reach_ = 0;  ///< link_reach(robot.geometry)
