@@ -3,9 +3,9 @@
 // with every foot fixed, the prioritized DLS of solve.hpp (level 0 the feet, level 1 the CoM over
 // the support polygon's centre, level 2 the hand, each lower level in the null space of the higher
 // ones) takes the seed to a posture where the hand's pull no longer lifts the pelvis off the legs'
-// reach, and Algorithm 1 starts again from there. Algorithm 1's flat loop solves the targets the
-// DRC-HUBO meets (docs/ik.md); targets far up and out for a robot whose knees cannot straighten
-// further, like the JVRC-1's, need the priorities.
+// reach, and Algorithm 1 starts again from there. Algorithm 1's flat loop solves most targets
+// (docs/ik.md); targets far up and out for a robot whose knees cannot straighten further need the
+// priorities.
 
 #include <optional>
 
@@ -20,8 +20,9 @@ namespace htamp::ik {
 
 struct HierarchyFallbackParams {
   /// Iterations of the prioritized DLS (0 turns the fallback off) and its damping lambda: far from
-  /// the solution an undamped step overshoots (docs/ik.md: on the JVRC-1's 35 targets that
-  /// Algorithm 1 alone misses, lambda 1e-6 solves 32 at 100 iterations, 1e-2 all 35 at 60).
+  /// the solution an undamped step overshoots (docs/ik.md: on the 35 benchmark targets of one
+  /// robot that Algorithm 1 alone misses, lambda 1e-6 solves 32 at 100 iterations, 1e-2 all 35
+  /// at 60).
   int iterations = 60;
   double damping = 1e-2;
 };
