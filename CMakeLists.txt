@@ -66,7 +66,7 @@ foreach(c IN LISTS HTAMP_AVAILABLE_COMPONENTS)
 endforeach()
 if("humanoid" IN_LIST HTAMP_AVAILABLE_COMPONENTS)
   # Where the bundled robot data lives: the source tree when used in-tree, share/htamp once installed.
-  # The environment variable HTAMP_DATA_DIR overrides both at run time (robots/drchubo/model.hpp).
+  # The environment variable HTAMP_DATA_DIR overrides both at run time (robots/detail/posture.hpp).
   target_compile_definitions(htamp_humanoid INTERFACE
     "$<BUILD_INTERFACE:HTAMP_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\">"
     "$<INSTALL_INTERFACE:HTAMP_DATA_DIR=\"$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/htamp\">")

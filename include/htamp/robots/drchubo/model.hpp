@@ -4,7 +4,6 @@
 // Facts: docs/drchubo-model.md.
 
 #include <array>
-#include <cstdlib>
 #include <string>
 #include <string_view>
 
@@ -12,10 +11,7 @@
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/model.hpp"
 #include "htamp/kinematics/urdf.hpp"
-
-#ifndef HTAMP_DATA_DIR
-#define HTAMP_DATA_DIR "data"
-#endif
+#include "htamp/robots/detail/posture.hpp"
 
 namespace htamp::drchubo {
 
@@ -50,11 +46,8 @@ inline constexpr std::array<std::string_view, 7> right_arm_joints{"RSP", "RSR", 
 inline constexpr std::array<std::string_view, 1> torso_joints{"TSY"};
 inline constexpr std::array<std::string_view, 3> neck_joints{"NKY", "NK1", "NK2"};
 
-/// Directory of the bundled data: $HTAMP_DATA_DIR when set, else the compiled-in HTAMP_DATA_DIR.
-inline std::string data_dir() {
-  const char* env = std::getenv("HTAMP_DATA_DIR");
-  return (env && *env) ? std::string(env) : std::string(HTAMP_DATA_DIR);
-}
+using robots::detail::data_dir;
+using robots::detail::set_joints;
 
 /// Path of the bundled URDF.
 inline std::string urdf_path() { return data_dir() + "/robots/drchubo/drchubo.urdf"; }
@@ -111,13 +104,6 @@ inline kin::Model load_model(kin::RootJoint root = kin::RootJoint::Floating) {
   return load_model_from(urdf_path(), root);
 }
 
-/// Sets the named joints of q (by joint name) to the given values.
-template <std::size_t N>
-inline void set_joints(const kin::Model& model, Eigen::Ref<VectorX> q,
-                       const std::array<std::string_view, N>& names, const std::array<double, N>& values) {
-  for (std::size_t i = 0; i < N; ++i) q[model.idx_q(names[i])] = values[i];
-}
-
 /// The crouched walk-ready stance of the shared benchmark (hips -0.4, knees 0.8, ankles -0.4 in
 /// pitch, shoulders 0.5, elbows -2; everything else 0), with the pelvis above the origin at the
 /// height that puts both soles flat on z = 0 (computed by forward kinematics). Needs a floating base.
@@ -128,11 +114,7 @@ inline VectorX walk_ready(const kin::Model& model) {
   set_joints<6>(model, q, right_leg_joints, {0, 0, -0.4, 0.8, -0.4, 0});
   set_joints<7>(model, q, left_arm_joints, {0.5, 0, 0, -2, 0, 0, 0});
   set_joints<7>(model, q, right_arm_joints, {0.5, 0, 0, -2, 0, 0, 0});
-  kin::Data data(model);
-  kin::forward_kinematics(model, data, q);
-  const double zl = kin::frame_placement(model, data, model.frame_id(left_sole_frame)).translation().z();
-  const double zr = kin::frame_placement(model, data, model.frame_id(right_sole_frame)).translation().z();
-  q[2] = -0.5 * (zl + zr);
+  robots::detail::stand_on_floor(model, q, left_sole_frame, right_sole_frame);
   return q;
 }
 

@@ -21,6 +21,7 @@
 #include "htamp/robots/drchubo/arm_ik.hpp"
 #include "htamp/robots/drchubo/leg_ik.hpp"
 #include "htamp/robots/drchubo/limb_chain.hpp"
+#include "htamp/robots/detail/biped_stance.hpp"
 #include "htamp/robots/drchubo/model.hpp"
 #include "htamp/walking/concepts.hpp"
 
@@ -139,8 +140,6 @@ struct Robot {
   ik::HumanoidLimbs<LegIk, ArmIk> limbs;  // w3, h1
   collision::RobotGeometry geometry;      // w6
   VectorX walk_ready_q;           ///< walk-ready with the walking base at the origin (w5)
-  Isometry3 base_T_pelvis;        ///< the root link relative to the walking base (sole midpoint)
-  std::array<Isometry3, 2> base_T_sole;  ///< left, right soles relative to the walking base
   Index l_sole = 0, r_sole = 0, l_palm = 0, r_palm = 0, pelvis = 0, torso = 0;  // pelvis: h2
   ik::SeedStore seeds;  // h6
 
@@ -172,20 +171,15 @@ struct Robot {
     limbs.arms = {{left_arm.get(), torso, l_palm}, {right_arm.get(), torso, r_palm}};
 
     // The walk-ready stance, re-expressed so that the walking base (sole midpoint) is the origin.
-    VectorX q = walking_posture(m);
-    kin::Data d(m);
-    kin::forward_kinematics(m, d, q);
-    const Isometry3 wl = kin::frame_placement(m, d, l_sole), wr = kin::frame_placement(m, d, r_sole);
-    Isometry3 world_T_base = Isometry3::Identity();
-    world_T_base.translation() = 0.5 * (wl.translation() + wr.translation());
-    base_T_pelvis = world_T_base.inverse() * kin::frame_placement(m, d, pelvis);
-    base_T_sole = {world_T_base.inverse() * wl, world_T_base.inverse() * wr};
-    walk_ready_q = at_base(Pose2{}, q);
+    stance_ = robots::detail::BipedStance::from_posture(m, walking_posture(m), l_sole, r_sole,
+                                                        {sole(left_sole_rectangle), sole(right_sole_rectangle)});
+    walk_ready_q = stance_.walk_ready_q;
 
     // Link geometry: the URDF boxes, adjacent bodies allowed to touch, and the pairs that touch at
     // drchubo::walk_ready (the bundled housings; docs/collision.md). The same allowed set as
     // htamp-validate's, so that what the planner accepts the validator accepts.
     geometry = collision::load_robot_geometry(urdf, m);
+    kin::Data d(m);
     kin::forward_kinematics(m, d, walk_ready(m));
     collision::allow_pairs_colliding_at(geometry, d.world_T_frame);
     make_seeds();
@@ -207,47 +201,15 @@ struct Robot {
   static Isometry3 press_pose(const Vector3& p, double yaw) { return drchubo::press_pose(p, yaw); }  // h5
   static double walking_height() { return drchubo::walking_height; }                      // h9
 
-  /// `q`'s joints with its root placed so that the walking base is at `base`.
-  VectorX at_base(const Pose2& base, const VectorX& q) const {
-    VectorX out = q;
-    kin::set_base_placement(out, base.to_isometry() * base_T_pelvis);
-    return out;
-  }
-  /// The walk-ready configuration standing at `base` (h8).
-  VectorX walk_ready_at(const Pose2& base) const { return at_base(base, walk_ready_q); }
-
-  /// Both feet fixed at the soles of a stance at `base` (h7).
-  ik::StanceConstraints fixed_feet(const Pose2& base) const {
-    const Isometry3 B = base.to_isometry();
-    ik::StanceConstraints c;
-    c.feet.push_back({l_sole, constraints::make_tsr(B * base_T_sole[0], Isometry3::Identity(), constraints::Bounds::Zero()),
-                      sole(left_sole_rectangle)});
-    c.feet.push_back({r_sole, constraints::make_tsr(B * base_T_sole[1], Isometry3::Identity(), constraints::Bounds::Zero()),
-                      sole(right_sole_rectangle)});
-    return c;
-  }
-  /// Both feet anywhere flat on z = 0 (x, y and yaw free): the paper's grasping configurations (h7).
-  ik::StanceConstraints free_feet() const {
-    constraints::Bounds b = constraints::Bounds::Zero();
-    for (int i : {0, 1, 5}) {
-      b(i, 0) = -kin::infinity;
-      b(i, 1) = kin::infinity;
-    }
-    ik::StanceConstraints c;
-    c.feet.push_back({l_sole, constraints::make_tsr(Isometry3::Identity(), Isometry3::Identity(), b), sole(left_sole_rectangle)});
-    c.feet.push_back({r_sole, constraints::make_tsr(Isometry3::Identity(), Isometry3::Identity(), b), sole(right_sole_rectangle)});
-    return c;
-  }
-
-  /// The walking base of a configuration: the midpoint of its soles, heading along them (h8).
-  Pose2 stance_of(kin::Data& d, const VectorX& q) const {
-    kin::forward_kinematics(model, d, q);
-    const Pose2 l = planar_of(kin::frame_placement(model, d, l_sole));
-    const Pose2 r = planar_of(kin::frame_placement(model, d, r_sole));
-    return {0.5 * (l.x + r.x), 0.5 * (l.y + r.y), wrap_angle(r.yaw + 0.5 * angle_difference(r.yaw, l.yaw))};
-  }
+  VectorX at_base(const Pose2& base, const VectorX& q) const { return stance_.at_base(base, q); }
+  VectorX walk_ready_at(const Pose2& base) const { return stance_.at_base(base, walk_ready_q); }    // h8
+  ik::StanceConstraints fixed_feet(const Pose2& base) const { return stance_.fixed_feet(base); }    // h7
+  ik::StanceConstraints free_feet() const { return stance_.free_feet(); }                           // h7
+  Pose2 stance_of(kin::Data& d, const VectorX& q) const { return stance_.stance_of(model, d, q); }  // h8
 
  private:
+  robots::detail::BipedStance stance_;
+
   static constraints::SoleRectangle sole(const SoleRectangle& r) { return {r.x_min, r.x_max, r.y_min, r.y_max}; }
 
   // Seeds like the paper's Fig. 5: for each hand, side grasps (fingers forward) and top grasps

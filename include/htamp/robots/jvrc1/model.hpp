@@ -4,7 +4,6 @@
 // rectangle and the walk-ready stance.
 
 #include <array>
-#include <cstdlib>
 #include <string>
 #include <string_view>
 
@@ -12,10 +11,7 @@
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/model.hpp"
 #include "htamp/kinematics/urdf.hpp"
-
-#ifndef HTAMP_DATA_DIR
-#define HTAMP_DATA_DIR "data"
-#endif
+#include "htamp/robots/detail/posture.hpp"
 
 namespace htamp::jvrc1 {
 
@@ -57,11 +53,8 @@ inline Isometry3 wrist_T_gripper(Side s) {
   return T;
 }
 
-/// Directory of the bundled data: $HTAMP_DATA_DIR when set, else the compiled-in HTAMP_DATA_DIR.
-inline std::string data_dir() {
-  const char* env = std::getenv("HTAMP_DATA_DIR");
-  return (env && *env) ? std::string(env) : std::string(HTAMP_DATA_DIR);
-}
+using robots::detail::data_dir;
+using robots::detail::set_joints;
 /// Path of the bundled URDF, and of the folder of the links' convex hulls.
 inline std::string urdf_path() { return data_dir() + "/robots/jvrc1/jvrc1.urdf"; }
 inline std::string hull_dir() { return data_dir() + "/robots/jvrc1/convex"; }
@@ -100,13 +93,6 @@ inline kin::Model load_model_from(const std::string& path, kin::RootJoint root =
 }
 inline kin::Model load_model(kin::RootJoint root = kin::RootJoint::Floating) { return load_model_from(urdf_path(), root); }
 
-/// Sets the named joints of q (by joint name) to the given values.
-template <std::size_t N>
-inline void set_joints(const kin::Model& model, Eigen::Ref<VectorX> q, const std::array<std::string_view, N>& names,
-                       const std::array<double, N>& values) {
-  for (std::size_t i = 0; i < N; ++i) q[model.idx_q(names[i])] = values[i];
-}
-
 /// The walk-ready posture: legs crouched (hip pitch -0.35, knee 0.75, the ankle pitch that levels
 /// the sole), arms hanging a little out from the hips (shoulder roll 0.15 rad, elbows bent 0.35 rad)
 /// so that the hands, or a held block, clear the thighs; the pelvis above the origin at the height
@@ -120,11 +106,7 @@ inline VectorX walk_ready(const kin::Model& model) {
   set_joints<6>(model, q, right_leg_joints, {-0.35, 0, 0, 0.75, 0, -0.40});
   set_joints<7>(model, q, left_arm_joints, {0, 0.15, 0, -0.35, 0, 0, 0});
   set_joints<7>(model, q, right_arm_joints, {0, -0.15, 0, -0.35, 0, 0, 0});
-  kin::Data data(model);
-  kin::forward_kinematics(model, data, q);
-  const double zl = kin::frame_placement(model, data, model.frame_id(left_sole_frame)).translation().z();
-  const double zr = kin::frame_placement(model, data, model.frame_id(right_sole_frame)).translation().z();
-  q[2] = -0.5 * (zl + zr);
+  robots::detail::stand_on_floor(model, q, left_sole_frame, right_sole_frame);
   return q;
 }
 
