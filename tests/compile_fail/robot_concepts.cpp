@@ -59,9 +59,9 @@ struct Humanoid {
   Index palm(Side) const;
   std::string_view palm_name(Side) const;
 #if HTAMP_CASE == 6  // humanoid_robot 4: grasps of the wrong type
-  double box_grasps(double) const;
+  double box_grasp_regions(const Vector3&) const;
 #else
-  humanoid::BoxGrasps box_grasps(double) const;
+  humanoid::GraspRegions box_grasp_regions(const Vector3&) const;
 #endif
   humanoid::HandLayout hand_layout(Side) const;
 #if HTAMP_CASE != 4  // humanoid_robot 5: no press pose

@@ -388,6 +388,21 @@ TEST_CASE("the paper's TSRs: fixed foot, block grasps, button press", "[constrai
     CHECK((p.linear() * palm_minus_z.palm_normal - Vector3(0, 0, -1)).norm() < 1e-12);
   }
   CHECK_THROWS_AS(hand_pose(Vector3::Zero(), Vector3::UnitZ(), Vector3::UnitZ(), palm_minus_z), Error);
+
+  // A box's side grasps: any yaw about its axis, within the height band; placed at the box's pose.
+  const TaskSpaceRegion band = placed_at(block, box_side_grasp_tsr(side_grasp_approach(0.04, 0.0, palm_minus_z), -0.02, 0.02));
+  CHECK(constrained_axes(band) == std::array<bool, 6>{true, true, true, true, true, false});  // a finite band restricts z
+  for (int k = 0; k < 1000; ++k) {
+    const Isometry3 s = sample(band, rng, big_range());
+    const Vector3 to_axis = Vector3(0.6, -0.2, s.translation().z()) - s.translation();
+    CHECK(to_axis.norm() == Approx(0.04));
+    CHECK(std::abs(s.translation().z() - 0.8) <= 0.02 + 1e-12);
+    CHECK((s.linear() * palm_minus_z.palm_normal - to_axis.normalized()).norm() < 1e-9);
+  }
+  CHECK(contains(band, block * xyzrpy(0, 0, 0.019, 0, 0, -2.0) * side_grasp_approach(0.04, 0.0, palm_minus_z), 1e-9));
+  CHECK_FALSE(contains(band, block * xyzrpy(0, 0, 0.021, 0, 0, -2.0) * side_grasp_approach(0.04, 0.0, palm_minus_z), 1e-4));
+  CHECK_FALSE(contains(band, block * xyzrpy(0.01, 0, 0, 0, 0, -2.0) * side_grasp_approach(0.04, 0.0, palm_minus_z), 1e-4));
+  CHECK_THROWS_AS(box_side_grasp_tsr(Isometry3::Identity(), 0.01, -0.01), Error);
 }
 
 TEST_CASE("invalid bounds are refused", "[constraints][tsr]") {

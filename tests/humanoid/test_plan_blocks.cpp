@@ -6,6 +6,7 @@
 
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/backends/primitive/backend.hpp"
+#include "htamp/constraints/tsr.hpp"
 #include "htamp/humanoid/planner.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan_file.hpp"
@@ -45,6 +46,24 @@ TEST_CASE("blocks: plan with a fixed seed, and the validator accepts the plan", 
   // reuse that coupling the standing trajectories to Pick is for, paper section III).
   REQUIRE(out.search.by_template.size() > humanoid::pick_template);
   CHECK(out.search.by_template[humanoid::pick_template].reused > 0);
+  // Every grasp is a pose of one of the robot's grasp regions (its TSRs of the block).
+  int picks = 0;
+  for (const io::Action& a : out.plan.actions) {
+    const auto* pk = std::get_if<io::PickAction>(&a);
+    if (!pk) continue;
+    ++picks;
+    Vector3 size = Vector3::Zero();
+    for (const io::ObjectSpec& o : sc.objects)
+      if (o.name == pk->object) size = o.size;
+    const io::PoseArray& g7 = pk->grasp;
+    const Isometry3 box_T_palm = isometry_from_xyz_wxyz(g7[0], g7[1], g7[2], g7[3], g7[4], g7[5], g7[6]).inverse();
+    bool in_region = false;
+    for (const humanoid::GraspRegion& g : test::drchubo_robot().box_grasp_regions(size))
+      in_region = in_region || constraints::contains(g.region, box_T_palm, 1e-4);
+    INFO("pick " << picks << " of " << pk->object);
+    CHECK(in_region);
+  }
+  CHECK(picks >= 2);
   // Through the file format, as htamp-validate reads it.
   const io::Plan reread = io::parse_plan(io::write_plan(out.plan), "blocks plan");
   const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, reread);

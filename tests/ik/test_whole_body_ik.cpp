@@ -54,6 +54,40 @@ TEST_CASE("Alg. 1 with fixed feet: results pass the stance check", "[ik][alg1]")
   CHECK(solved >= n * 9 / 10);
 }
 
+// A grasp region in the IK: the hand may end anywhere in the TSR. The target pose is 2 m above
+// the region (unreachable), so a solver that ignored the region, or a check that measured the
+// target, would fail.
+TEST_CASE("Alg. 1 with a hand region: the hand ends in the TSR, not at the target", "[ik][alg1][tsr]") {
+  const DrcHubo& r = robot();
+  ik::WholeBodyIkData<kin::Model> data(r.model);
+  kin::Data kd(r.model);
+  Rng rng(17);
+  int solved = 0;
+  const int n = 20;
+  for (int i = 0; i < n; ++i) {
+    const Isometry3 T = random_reachable_target(r, rng);
+    constraints::Bounds b = constraints::symmetric_bounds(0.0, 0.0);
+    b.row(constraints::axis::z) << -0.05, 0.05;
+    b.row(constraints::axis::yaw) << -0.3, 0.3;
+    Isometry3 above = T;
+    above.translation().z() += 2.0;
+    ik::StanceConstraints c = r.fixed_feet(r.stance);
+    c.hand = ik::HandConstraint{r.r_palm, above};
+    CHECK_FALSE(ik::solve_whole_body_ik_for_grasp(r.model, r.limbs, c, r.stance, data));
+    c.hand->region = constraints::make_tsr(T, Isometry3::Identity(), b);
+    const auto q = ik::solve_whole_body_ik_for_grasp(r.model, r.limbs, c, r.stance, data);
+    if (!q) continue;
+    ++solved;
+    const auto rep = ik::check_stance_constraints(r.model, kd, c, *q);
+    INFO(rep.describe());
+    CHECK(rep.ok());
+    const Isometry3 hand = r.frame_at(*q, r.r_palm);
+    CHECK(constraints::contains(*c.hand->region, hand, 1e-4));
+    CHECK((hand.translation() - above.translation()).norm() > 1.9);
+  }
+  CHECK(solved >= n * 9 / 10);
+}
+
 TEST_CASE("Alg. 1: unreachable targets return nothing", "[ik][alg1]") {
   const DrcHubo& r = robot();
   ik::WholeBodyIkData<kin::Model> data(r.model);

@@ -1,7 +1,7 @@
 #pragma once
 // The TSRs the paper uses (section IV): feet fully constrained while standing (zero bounds or a small
-// tolerance), feet free in x, y and yaw for grasping configurations (section IV.B), a grasp about a
-// block's vertical axis, and a press above a button.
+// tolerance), feet free in x, y and yaw for grasping configurations (section IV.B), a hand's grasps
+// of a box (about its vertical axis, within a height band), and a press above a button.
 
 #include <cmath>
 #include <string>
@@ -85,6 +85,31 @@ inline TaskSpaceRegion block_grasp_tsr(const Isometry3& world_T_block, const Iso
   Bounds b = symmetric_bounds(position_tolerance, angle_tolerance);
   b.row(axis::yaw) << -pi, pi;
   return make_tsr(world_T_block, block_T_hand, b);
+}
+
+/// Side grasps of an upright box as one TSR in the box's frame (origin at the centre, +z up its
+/// vertical axis; world_T_w is the identity until placed_at puts it at the box's pose): the hand
+/// at `box_T_hand` (one side grasp), turned about the vertical axis by any yaw and slid along it
+/// by [z_min, z_max]. Berenson's pose w_T(d) box_T_hand: d's z and yaw are the free rows.
+inline TaskSpaceRegion box_side_grasp_tsr(const Isometry3& box_T_hand, double z_min, double z_max) {
+  HTAMP_CHECK(z_min <= z_max, "box_side_grasp_tsr: the height band's minimum exceeds its maximum");
+  Bounds b = symmetric_bounds(0.0, 0.0);
+  b.row(axis::z) << z_min, z_max;
+  b.row(axis::yaw) << -pi, pi;
+  return make_tsr(Isometry3::Identity(), box_T_hand, b);
+}
+
+/// Top grasps of an upright box as one TSR in the box's frame: the hand at `box_T_hand` (one top
+/// grasp), turned about the vertical axis by any yaw.
+inline TaskSpaceRegion box_top_grasp_tsr(const Isometry3& box_T_hand) {
+  return block_grasp_tsr(Isometry3::Identity(), box_T_hand);
+}
+
+/// A TSR whose w frame is given in a frame f (e.g. an object's grasp TSR), placed in the world
+/// with f at world_T_f.
+inline TaskSpaceRegion placed_at(const Isometry3& world_T_f, TaskSpaceRegion tsr) {
+  tsr.world_T_w = world_T_f * tsr.world_T_w;
+  return tsr;
 }
 
 /// A press TSR: the palm `palm_height` above the button's press point, facing straight down (world

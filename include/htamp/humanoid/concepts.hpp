@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "htamp/constraints/tsr.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/types.hpp"
 #include "htamp/ik/analytic_limb_ik.hpp"
@@ -21,9 +22,16 @@
 
 namespace htamp::humanoid {
 
-/// The grasps of a box, as the robot's hand holds it: (kind, palm_T_object), kind "side" (the
-/// hand beside the box, fingers in along the robot's heading) or "top" (from above).
-using BoxGrasps = std::vector<std::pair<std::string, Isometry3>>;
+/// A family of grasps of a box as a Task Space Region in the box's frame (origin at its centre,
+/// +z up): every pose of `region` (world_T_w read as box_T_w) is a hand pose box_T_hand that holds
+/// the box. `kind` is "side" (the hand beside the box, fingers in along the robot's heading) or
+/// "top" (from above). The planner samples a grasp from a region and lets the IK's hand move
+/// anywhere in it (the TSR distance); constraints/tsr_factories.hpp builds the usual ones.
+struct GraspRegion {
+  std::string kind;
+  constraints::TaskSpaceRegion region;
+};
+using GraspRegions = std::vector<GraspRegion>;
 
 /// How a hand frame is laid out, in that frame: `fingers` is the way the fingers point (into the
 /// box in a side grasp, the way the robot then faces); `top_facing` the axis the robot faces along
@@ -42,7 +50,8 @@ struct HandLayout {
 ///  2. `r.pelvis` is the frame Algorithm 2 moves (the floating base's link).
 ///  3. `r.palm(Side)` is that hand's frame (the plan file's hand_pose frame), `r.palm_name(Side)`
 ///     its name (the seed file's hand_frame).
-///  4. `r.box_grasps(height)`: how the hand holds an upright box of that full height (BoxGrasps);
+///  4. `r.box_grasp_regions(size)`: how the hand holds an upright box of that full size (x, y, z),
+///     as grasp regions (GraspRegions, at least one);
 ///     `r.hand_layout(Side)`: that hand frame's layout (HandLayout).
 ///  5. `r.press_pose(point, yaw)`: the hand pose that presses a button at `point` downward.
 ///  6. `r.seeds`: the grasp seeds of Algorithm 2 (ik::SeedStore), for both hands.
@@ -57,13 +66,13 @@ struct HandLayout {
 template <class R>
 concept humanoid_robot =
     walking::walking_robot<R> && ik::analytic_limb_ik<typename R::ArmIk> &&
-    requires(const R& r, Side s, double height, const Vector3& point, double yaw, const Pose2& base, kin::Data& d,
+    requires(const R& r, Side s, const Vector3& size, const Vector3& point, double yaw, const Pose2& base, kin::Data& d,
              const VectorX& q) {
       { r.limbs } -> std::convertible_to<const ik::HumanoidLimbs<typename R::LegIk, typename R::ArmIk>&>;
       { r.pelvis } -> std::convertible_to<Index>;
       { r.palm(s) } -> std::convertible_to<Index>;
       { r.palm_name(s) } -> std::convertible_to<std::string_view>;
-      { r.box_grasps(height) } -> std::convertible_to<BoxGrasps>;
+      { r.box_grasp_regions(size) } -> std::convertible_to<GraspRegions>;
       { r.hand_layout(s) } -> std::convertible_to<HandLayout>;
       { r.press_pose(point, yaw) } -> std::convertible_to<Isometry3>;
       { r.seeds } -> std::convertible_to<const ik::SeedStore&>;

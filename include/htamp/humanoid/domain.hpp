@@ -39,7 +39,7 @@ enum TemplateIds : task::TemplateId {
 /// What the domain needs of the geometry (see humanoid/geometry.hpp for the model):
 ///   Records& records(); std::size_t start_stance() const;
 ///   object_count(), button_count(), field_count(), table_count();
-///   const std::vector<std::size_t>& grasps_of(object) const;
+///   choose_grasp(object, pose, rng), choose_place_grasp(object, rng) -> grasp index;
 ///   std::optional<std::size_t> initial_pose(object) const;
 ///   bool button_initially_active(k) const; bool field_initially_enabled(m) const;
 ///   wiring: fields_set_by(k, down) -> std::vector<std::pair<std::size_t, bool>>

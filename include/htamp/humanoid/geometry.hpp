@@ -22,6 +22,8 @@
 
 #include "htamp/collision/concepts.hpp"
 #include "htamp/collision/placed_shape.hpp"
+#include "htamp/constraints/tsr.hpp"
+#include "htamp/constraints/tsr_factories.hpp"
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/humanoid/lazy_tests.hpp"
 #include "htamp/humanoid/options.hpp"
@@ -115,7 +117,6 @@ class HumanoidGeometry {
   const Records& records() const { return rec_; }
   std::size_t start_stance() const { return 0; }
   std::size_t initial_pose(std::size_t i) const { return initial_pose_[i]; }
-  const std::vector<std::size_t>& grasps_of(std::size_t i) const { return grasps_of_[i]; }
   bool button_initially_active(std::size_t k) const { return sc_.buttons[k].state == io::ButtonState::Active; }
   bool field_initially_enabled(std::size_t m) const { return sc_.force_fields[m].enabled; }
   /// The fields that pressing button k down (or releasing it) switches, with their new state.
@@ -196,17 +197,62 @@ class HumanoidGeometry {
     return edges_[t];
   }
 
-  /// A grasp of the object at pose p that a robot standing outside its table can make: the robot
-  /// faces the way the seeds' fingers point (side grasps) or their palm x axis (top grasps), so
-  /// that direction must point in across an edge within reach; side grasps also keep the roll of
-  /// the hand's seeds.
-  std::size_t choose_grasp(std::size_t object, std::size_t pose, Rng& rng) const {
-    const auto& all = grasps_of_[object];
-    std::vector<std::size_t> fit;
-    for (const std::size_t g : all)
-      if (grasp_fits(g, pose)) fit.push_back(g);
-    const auto& from = fit.empty() ? all : fit;
-    return from[uniform_index(rng, from.size())];
+  /// A grasp of the object at pose p: most often (grasp_reuse) one that a manipulation of the
+  /// object already made and that fits the pose, so that samples meet in the same states (a pick
+  /// made with it serves every place regressed with it, where grasps always drawn anew would
+  /// never coincide); else one drawn from the hand's grasp regions (Task Space Regions of the
+  /// box) that a robot standing outside the table can make: the robot faces along the fingers
+  /// (side grasps) or the hand's top-grasp facing axis, so the region's yaw is drawn to face in
+  /// across an approachable edge within reach (within grasp_aim); side grasps come from the
+  /// regions whose roll the hand's seeds have. A drawn grasp stays open (the IK may end the hand
+  /// anywhere in its region) until a manipulation makes it; the object's one open grasp record is
+  /// reused, so failed samples leave none behind.
+  std::size_t choose_grasp(std::size_t object, std::size_t pose, Rng& rng) {
+    std::vector<std::size_t> made;
+    for (const std::size_t k : grasps_of_[object])
+      if (!rec_.grasps[k].open && grasp_fits(k, pose)) made.push_back(k);
+    if (!made.empty() && uniform(rng, 0.0, 1.0) < params_.grasp_reuse) return made[uniform_index(rng, made.size())];
+    const ObjectPose& p = rec_.poses[pose];
+    const io::TableSpec& table = sc_.tables[p.table];
+    const Pose2 local = table.pose.inverse() * planar_of(p.world_T_object);
+    const double reach[4] = {local.x + 0.5 * table.size.x(), 0.5 * table.size.x() - local.x,
+                             local.y + 0.5 * table.size.y(), 0.5 * table.size.y() - local.y};
+    const double normal[4] = {0, pi, 0.5 * pi, -0.5 * pi};  // each edge's inward normal, table frame
+    std::array<double, 4> aims{};
+    std::size_t n_aims = 0;
+    for (const int e : approachable_edges(p.table))
+      if (reach[e] <= params_.table_reach + params_.grasp_edge_slack) aims[n_aims++] = normal[e];
+    const std::vector<GraspRegion>& regions = regions_of_[object];
+    const HandLayout layout = robot_->hand_layout(hand_side_);
+    std::vector<std::size_t> usable;
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+      const Matrix3 world_R_hand = p.world_T_object.linear() * regions[r].region.w_T_e.linear();
+      if (regions[r].kind != "side" || (world_R_hand * layout.side_up).z() >= 0.5) usable.push_back(r);
+    }
+    if (usable.empty())
+      for (std::size_t r = 0; r < regions.size(); ++r) usable.push_back(r);
+    std::size_t g = grasps_of_[object].empty() ? static_cast<std::size_t>(-1) : grasps_of_[object].back();
+    if (g == static_cast<std::size_t>(-1) || !rec_.grasps[g].open) {
+      rec_.grasps.push_back({});
+      g = rec_.grasps.size() - 1;
+      grasps_of_[object].push_back(g);
+    }
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      const std::size_t r = usable[uniform_index(rng, usable.size())];
+      const constraints::TaskSpaceRegion& region = regions[r].region;
+      Vector6 d = constraints::sample_coordinates(region, rng, region.Bw);
+      if (n_aims > 0 && constraints::is_full_circle(region.Bw(constraints::axis::yaw, 0), region.Bw(constraints::axis::yaw, 1))) {
+        // Yaw turns the hand about the box's vertical axis: aim the facing axis at d's yaw 0, turn.
+        d[constraints::axis::yaw] = 0;
+        const Matrix3 world_R_hand = p.world_T_object.linear() * constraints::pose_at(region, d).linear();
+        const Vector3 f = world_R_hand * (regions[r].kind == "side" ? layout.fingers : layout.top_facing);
+        const double aim = table.pose.yaw + aims[uniform_index(rng, n_aims)];
+        d[constraints::axis::yaw] = wrap_angle(aim - std::atan2(f.y(), f.x()) + uniform(rng, -params_.grasp_aim, params_.grasp_aim));
+      }
+      rec_.grasps[g] = {object, constraints::pose_at(region, d).inverse(), regions[r].kind, r, true};
+      if (grasp_fits(g, pose)) break;
+    }
+    return g;
   }
 
   /// The hand-frame axis the robot faces along when it makes grasp g.
@@ -238,7 +284,7 @@ class HumanoidGeometry {
   /// A grasp to place object i with, when the state does not say which: one that a sampled pick
   /// of i already used (the object must be picked with the grasp it is placed with), else one
   /// that fits i where it starts.
-  std::size_t choose_place_grasp(std::size_t object, Rng& rng) const {
+  std::size_t choose_place_grasp(std::size_t object, Rng& rng) {
     std::vector<std::size_t> picked;
     for (const Manipulation& m : rec_.manipulations)
       if (m.type == Manipulation::Type::Pick && m.subject == object) picked.push_back(m.grasp);
@@ -292,6 +338,12 @@ class HumanoidGeometry {
     // volume must be able to stand there. The first seed that passes all three is taken.
     ik::StanceConstraints free = robot_->free_feet();
     free.hand = ik::HandConstraint{palm_, m.world_T_palm};
+    // An open grasp: the hand may end anywhere in its region (the TSR distance in the IK), and the
+    // grasp is where it ends.
+    const bool open_grasp = (pick || place) && rec_.grasps[grasp].open;
+    if (open_grasp)
+      free.hand->region = constraints::placed_at(rec_.poses[pose].world_T_object,
+                                                 regions_of_[subject][rec_.grasps[grasp].region].region);
     const auto self_collision = [this](const Eigen::Ref<const VectorX>& q) { return self_collides(q); };
     std::optional<VectorX> q;
     Pose2 base;
@@ -321,21 +373,31 @@ class HumanoidGeometry {
       ++counters_.ik_failures;
     }
     if (!q) return std::nullopt;
+    if (open_grasp) {  // made: the grasp is where the hand ended (until a check below fails)
+      kin::forward_kinematics(robot_->model, kin_, *q);
+      m.world_T_palm = kin::frame_placement(robot_->model, kin_, palm_);
+      rec_.grasps[grasp].palm_T_object = m.world_T_palm.inverse() * rec_.poses[pose].world_T_object;
+      rec_.grasps[grasp].open = false;
+    }
+    const auto failed = [&](std::uint64_t& counter) {
+      if (open_grasp) rec_.grasps[grasp].open = true;
+      return fail(counter);
+    };
     const bool holding_any = m.holding_in || m.holding_out;
     if (holding_any) attach_held(grasp);
     if (arm_in_world_collision(*q, holding_any)) {
       if (params_.trace) std::fprintf(stderr, "  target config collides\n");
       detach_held();
-      return fail(counters_.standing_failures);
+      return failed(counters_.standing_failures);
     }
     // The standing trajectory walk-ready -> target, feet fixed, balanced, collision-checked.
     const VectorX q_walk = robot_->walk_ready_at(base);
     const walking::StandingResult trajectory = standing_->plan(q_walk, *q, ctx.budget, ctx.rng);
     detach_held();
     if (params_.trace) std::fprintf(stderr, "  standing: %s\n", trajectory.ok() ? "ok" : trajectory.failure.c_str());
-    if (!trajectory.ok()) return fail(counters_.standing_failures);
+    if (!trajectory.ok()) return failed(counters_.standing_failures);
     std::vector<Waypoint> waypoints = with_frames(trajectory.path);  // one FK pass for both uses
-    if ((pick || place) && !clears_manipulated_object(waypoints, m)) return fail(counters_.standing_failures);
+    if ((pick || place) && !clears_manipulated_object(waypoints, m)) return failed(counters_.standing_failures);
     m.stance = add_stance(base);
     record_motion(m, std::move(waypoints), grasp, holding_any);
     rec_.manipulations.push_back(std::move(m));
@@ -473,11 +535,9 @@ class HumanoidGeometry {
       p.yaw = planar_of(p.world_T_object).yaw;
       rec_.poses.push_back(p);
       initial_pose_.push_back(rec_.poses.size() - 1);
+      regions_of_.push_back(robot_->box_grasp_regions(o.size));
+      HTAMP_CHECK(!regions_of_.back().empty(), "the robot has no grasp region for object \"" + o.name + "\"");
       grasps_of_.emplace_back();
-      for (const auto& [kind, palm_T_object] : robot_->box_grasps(o.size.z())) {
-        rec_.grasps.push_back({i, palm_T_object, kind});
-        grasps_of_.back().push_back(rec_.grasps.size() - 1);
-      }
     }
     wiring_.assign(2 * sc_.buttons.size(), {});
     for (const auto& w : sc_.wiring) {
@@ -691,7 +751,8 @@ class HumanoidGeometry {
   std::unique_ptr<walking::StandingPlanner<typename R::LegIk, Backend>> standing_;
   Records rec_;
   std::vector<std::size_t> initial_pose_;
-  std::vector<std::vector<std::size_t>> grasps_of_;
+  std::vector<GraspRegions> regions_of_;  ///< per object: the hand's grasp regions, in its frame
+  std::vector<std::vector<std::size_t>> grasps_of_;  ///< per object: its grasps, the last one open or made
   std::vector<std::vector<std::pair<std::size_t, bool>>> wiring_;
   std::vector<std::pair<std::size_t, std::size_t>> goal_tables_;
   std::vector<std::pair<std::size_t, bool>> goal_buttons_, goal_fields_;
@@ -702,3 +763,4 @@ class HumanoidGeometry {
 };
 
 }  // namespace htamp::humanoid
+

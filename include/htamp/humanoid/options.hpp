@@ -53,6 +53,12 @@ struct GeometryParams {
   /// A grasp fits an object when the robot's heading points in across an edge that is within
   /// table_reach + this of the object (m): the hand reaches a little past the placement band.
   double grasp_edge_slack = 0.15;
+  /// A grasp drawn from a region faces within this of an edge's inward normal (rad; the fit
+  /// test allows about 0.24). 0: square on, the grasp that reaches furthest across the edge;
+  /// measured faster on swap than 0.05 or 0.2 (docs/humanoid.md).
+  double grasp_aim = 0.0;
+  /// How often a grasp is reused from those already made that fit, rather than drawn anew.
+  double grasp_reuse = 0.8;
   /// Whether the robot can face a table edge is probed with the walking volume's front this far
   /// out from the edge (m).
   double edge_probe_clearance = 0.125;

@@ -42,10 +42,15 @@ struct Stance {
 };
 
 /// A way to hold an object: the object's pose in the palm frame (the plan format's `grasp`).
+/// A grasp drawn from one of the hand's grasp regions stays `open` until a manipulation's IK has
+/// made it: until then the hand may end anywhere in the region (`region`, in the object's frame),
+/// and palm_T_object becomes where it did end.
 struct Grasp {
   std::size_t object = 0;
   Isometry3 palm_T_object = Isometry3::Identity();
   std::string kind;  ///< "side" or "top"
+  std::size_t region = 0;  ///< which of the object's grasp regions it was drawn from
+  bool open = false;
 };
 
 /// An object at rest on a table.

@@ -76,7 +76,9 @@ std::optional<VectorX> solve_grasp_ik_with_fallback(const M& model, const Humano
   const auto poly = constraints::support_polygon(std::span<const Isometry3>(soles.data(), n),
                                                  std::span<const constraints::SoleRectangle>(rects.data(), n));
   h.problem.levels[1].tasks[0] = ComTask{constraints::centroid(poly)};
-  h.problem.levels[2].tasks[0] = FrameTask{c.hand->frame, c.hand->world_T_target, c.hand->mask};
+  forward_kinematics(model, d.kin, q_seed);  // a grasp region's pose nearest the seed's hand
+  h.problem.levels[2].tasks[0] =
+      FrameTask{c.hand->frame, hand_goal(*c.hand, frame_placement(model, d.kin, c.hand->frame)), c.hand->mask};
   h.q = q_seed;
   IkParams ip;
   ip.max_iterations = hp.iterations;

@@ -73,9 +73,13 @@ std::optional<VectorX> find_grasping_configuration(const M& model, const Humanoi
     clamp_to_limits(model, q);
     // l. 4-8: the hand target with the grasp's height, roll and pitch, the seed hand's x, y, yaw.
     forward_kinematics(model, d.kin, q);
-    StanceConstraints local = c;
-    local.hand->world_T_target =
-        with_height_roll_pitch_of(frame_placement(model, d.kin, c.hand->frame), world_T_grasp);
+    // The local target is one pose, even for a grasp region (the region returns at l. 17).
+    StanceConstraints local;
+    local.feet = c.feet;
+    local.tolerances = c.tolerances;
+    local.hand = HandConstraint{
+        c.hand->frame, with_height_roll_pitch_of(frame_placement(model, d.kin, c.hand->frame), world_T_grasp),
+        c.hand->mask};
     // l. 9-12: solve the local problem (no collision check yet: the final solve checks).
     auto q1 = solve_whole_body_ik_for_grasp(model, limbs, local, q, d, p.ik);
     if (!q1) continue;  // l. 10-11: failure to converge

@@ -32,12 +32,21 @@ struct FootConstraint {
   constraints::SoleRectangle sole;
 };
 
-/// The hand: frame `frame` at world_T_target along the axes of `mask`.
+/// The hand: frame `frame` at world_T_target along the axes of `mask`; or, when `region` is set,
+/// anywhere in that Task Space Region (world frame), as the feet are in theirs: the IK drives the
+/// TSR distance to zero and the check accepts every pose of the region. world_T_target is then
+/// the pose of the region the solve starts toward (Algorithm 2 places the root for it).
 struct HandConstraint {
   Index frame = 0;
   Isometry3 world_T_target = Isometry3::Identity();
   std::uint8_t mask = axes::all;
+  std::optional<constraints::TaskSpaceRegion> region = std::nullopt;
 };
+
+/// Where the hand, now at world_T_hand, must go: the pose of the region nearest it, or the target.
+inline Isometry3 hand_goal(const HandConstraint& h, const Isometry3& world_T_hand) {
+  return h.region ? constraints::closest_pose(*h.region, world_T_hand) : h.world_T_target;
+}
 
 /// Self-collision test of a whole configuration: true when the legs' or arms' geometry collide.
 /// Passed as a callable so that ik/ does not depend on collision/.
@@ -165,7 +174,8 @@ StanceReport check_stance_constraints(const M& model, typename M::Data& data,
   if (r.joint_violation > tol.joint) fail(StanceFailure::joint_limits);
   // Hand.
   if (c.hand) {
-    const Vector6 e = pose_error(c.hand->world_T_target, frame_placement(model, data, c.hand->frame));
+    const Isometry3& world_T_hand = frame_placement(model, data, c.hand->frame);
+    const Vector6 e = pose_error(hand_goal(*c.hand, world_T_hand), world_T_hand);
     double lin2 = 0, ang2 = 0;
     for (int i = 0; i < 6; ++i)
       if ((c.hand->mask >> i) & 1) (i < 3 ? lin2 : ang2) += e[i] * e[i];

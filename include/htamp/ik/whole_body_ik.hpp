@@ -302,9 +302,10 @@ std::optional<VectorX> solve_whole_body_ik_for_grasp(const M& model, const Human
       const auto& a = limbs.arms[static_cast<std::size_t>(arm)];
       if (need_fk) forward_kinematics(model, d.kin, q);
       bool analytic_ok = false;
+      // The grasp pose; for a grasp region, its pose nearest the hand (as the feet's, l. 10-11).
+      Isometry3 goal = hand_goal(*c.hand, frame_placement(model, d.kin, a.tip_frame));
       if (p.analytic) {  // l. 25: AnalyticalIKForHand (the solution nearest the current arm)
-        const Isometry3 base_T_goal =
-            frame_placement(model, d.kin, a.base_frame).inverse() * c.hand->world_T_target;
+        const Isometry3 base_T_goal = frame_placement(model, d.kin, a.base_frame).inverse() * goal;
         detail::read_limb(*a.ik, q, arm_seed);
         analytic_ok = solve_limb_nearest(*a.ik, base_T_goal, arm_seed, q_arm, p.parameter_sweep);
         if (analytic_ok) detail::write_limb(*a.ik, q_arm, q);
@@ -312,7 +313,8 @@ std::optional<VectorX> solve_whole_body_ik_for_grasp(const M& model, const Human
       if (!analytic_ok || p.always_polish) {  // the closed form is exact: no polish needed
         if (analytic_ok) forward_kinematics(model, d.kin, q);
         const Isometry3& world_T_hand = frame_placement(model, d.kin, a.tip_frame);  // l. 26
-        Vector6 dx = pose_error(c.hand->world_T_target, world_T_hand);              // l. 27
+        if (c.hand->region) goal = constraints::closest_pose(*c.hand->region, world_T_hand);
+        Vector6 dx = pose_error(goal, world_T_hand);  // l. 27
         for (int i = 0; i < 6; ++i)
           if (!((c.hand->mask >> i) & 1)) dx[i] = 0.0;
         if (dx.norm() > 1e-12) {

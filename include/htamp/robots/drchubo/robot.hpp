@@ -3,6 +3,7 @@
 // model's frames, the link collision geometry, the walk-ready stance, stance constraints for the
 // whole-body IK, the hands' grasp frames and the seed configurations of the paper's Fig. 5.
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
@@ -12,6 +13,7 @@
 #include "htamp/collision/urdf.hpp"
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/constraints/support_polygon.hpp"
+#include "htamp/constraints/tsr_factories.hpp"
 #include "htamp/constraints/tsr.hpp"
 #include "htamp/ik/localized_ik.hpp"
 #include "htamp/ik/seed_store.hpp"
@@ -32,36 +34,32 @@ namespace htamp::drchubo {
 /// sits `grip_depth` along -z.
 inline constexpr double grip_depth = 0.03;
 
-/// The robot's grasps of an upright box of height `height` (full extent), in the palm frame:
-/// side grasps at `side_yaws` angles about the box's vertical axis, each in two roll variants, and
-/// top grasps at `top_yaws` angles. Returns palm_T_object transforms.
-inline std::vector<std::pair<std::string, Isometry3>> box_grasps(double height, int side_yaws = 16,
-                                                                 int top_yaws = 16) {
-  std::vector<std::pair<std::string, Isometry3>> out;
-  for (int i = 0; i < side_yaws; ++i) {
-    const double th = 2.0 * pi * i / side_yaws;
-    const Vector3 d(std::cos(th), std::sin(th), 0);  // the fingers' direction, into the box
-    for (const double s : {1.0, -1.0}) {
-      Matrix3 object_R_palm;
-      const Vector3 x = s * Vector3(-std::sin(th), std::cos(th), 0);
-      const Vector3 z = -d;
-      object_R_palm << x, z.cross(x), z;
-      Isometry3 object_T_palm = Isometry3::Identity();
-      object_T_palm.linear() = object_R_palm;
-      object_T_palm.translation() = -grip_depth * d;  // the box centre lies grip_depth ahead
-      out.emplace_back("side", object_T_palm.inverse());
-    }
+/// How far a side grasp may slide along a box's vertical axis from its centre (the side grasp
+/// TSR's height band): none. Bands of +-2 cm and of 0 to +2 cm were measured slower on the
+/// blocks and puzzle scenarios (docs/humanoid.md): the grasps are no easier to reach there, and
+/// fewer samples share a grasp.
+inline constexpr double side_grasp_band = 0.0;
+
+/// The palm's grasps of an upright box of full size `size`, as Task Space Regions in the box's
+/// frame: side grasps (the fingers horizontal into the box, the box centre grip_depth ahead of the
+/// palm, any yaw about the box's vertical axis, at its centre (side_grasp_band)), in the two
+/// rolls of the palm about the fingers; and top grasps (the fingers down, the palm 2 cm above the
+/// box's top, any yaw).
+inline humanoid::GraspRegions box_grasp_regions(const Vector3& size) {
+  humanoid::GraspRegions out;
+  const Vector3 d = Vector3::UnitX();  // the fingers' direction at yaw 0, into the box
+  for (const double s : {1.0, -1.0}) {
+    const Vector3 x = s * Vector3::UnitY(), z = -d;
+    Isometry3 box_T_palm = Isometry3::Identity();
+    box_T_palm.linear() << x, z.cross(x), z;
+    box_T_palm.translation() = -grip_depth * d;
+    out.push_back({"side", constraints::box_side_grasp_tsr(box_T_palm, 0.0, side_grasp_band)});
   }
-  for (int i = 0; i < top_yaws; ++i) {
-    const double th = 2.0 * pi * i / top_yaws;
-    Matrix3 object_R_palm;
-    const Vector3 x(std::cos(th), std::sin(th), 0), z(0, 0, 1);  // fingers down
-    object_R_palm << x, z.cross(x), z;
-    Isometry3 object_T_palm = Isometry3::Identity();
-    object_T_palm.linear() = object_R_palm;
-    object_T_palm.translation() = Vector3(0, 0, 0.5 * height + 0.02);
-    out.emplace_back("top", object_T_palm.inverse());
-  }
+  Isometry3 box_T_palm = Isometry3::Identity();
+  const Vector3 x = Vector3::UnitX(), z = Vector3::UnitZ();  // the palm's z up: fingers down
+  box_T_palm.linear() << x, z.cross(x), z;
+  box_T_palm.translation() = Vector3(0, 0, 0.5 * size.z() + 0.02);
+  out.push_back({"top", constraints::box_top_grasp_tsr(box_T_palm)});
   return out;
 }
 
@@ -196,7 +194,7 @@ struct Robot {
   static walking::FootstepParams footstep_params() { return drchubo::footstep_params(); }  // w7
   Index palm(Side s) const { return s == Side::left ? l_palm : r_palm; }                  // h3
   std::string_view palm_name(Side s) const { return palm_frame(s); }                      // h3
-  static humanoid::BoxGrasps box_grasps(double height) { return drchubo::box_grasps(height); }  // h4
+  static humanoid::GraspRegions box_grasp_regions(const Vector3& size) { return drchubo::box_grasp_regions(size); }  // h4
   static humanoid::HandLayout hand_layout(Side s) { return drchubo::hand_layout(s); }             // h4
   static Isometry3 press_pose(const Vector3& p, double yaw) { return drchubo::press_pose(p, yaw); }  // h5
   static double walking_height() { return drchubo::walking_height; }                      // h9

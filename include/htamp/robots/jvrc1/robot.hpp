@@ -4,6 +4,7 @@
 // offsets: the generic solvers of ik/limb/ take those offsets exactly), the links' convex hulls,
 // the walk-ready stance, stance constraints for the whole-body IK, the gripper's grasps and the seeds.
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 #include "htamp/collision/robot_geometry.hpp"
 #include "htamp/collision/urdf.hpp"
 #include "htamp/constraints/support_polygon.hpp"
+#include "htamp/constraints/tsr_factories.hpp"
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/ik/limb/chain.hpp"
 #include "htamp/ik/limb/spherical_arm.hpp"
@@ -32,31 +34,33 @@ namespace htamp::jvrc1 {
 /// surface, clear of the palm.
 inline constexpr double grip_depth = 0.035;
 
-/// The gripper's grasps of an upright box of height `height`, gripper_T_object: side grasps at
-/// `side_yaws` angles about the box's vertical axis (fingers horizontal into the box, the jaw
-/// closing horizontally), each in two roll variants, and top grasps (fingers down) at `top_yaws`.
-inline std::vector<std::pair<std::string, Isometry3>> box_grasps(double height, int side_yaws = 16, int top_yaws = 16) {
-  std::vector<std::pair<std::string, Isometry3>> out;
-  for (int i = 0; i < side_yaws; ++i) {
-    const double th = 2.0 * pi * i / side_yaws;
-    const Vector3 z(std::cos(th), std::sin(th), 0);  // the fingers' direction, into the box
-    for (const double s : {1.0, -1.0}) {
-      const Vector3 y = s * Vector3(-std::sin(th), std::cos(th), 0);
-      Isometry3 object_T_hand = Isometry3::Identity();
-      object_T_hand.linear() << y.cross(z), y, z;
-      object_T_hand.translation() = -grip_depth * z;
-      out.emplace_back("side", object_T_hand.inverse());
-    }
+/// How far a side grasp may slide along a box's vertical axis from its centre (the side grasp
+/// TSR's height band): none. Bands of +-2 cm and of 0 to +2 cm were measured slower on the
+/// blocks and puzzle scenarios (docs/humanoid.md): the grasps are no easier to reach there, and
+/// fewer samples share a grasp.
+inline constexpr double side_grasp_band = 0.0;
+
+/// The gripper's grasps of an upright box of full size `size`, as Task Space Regions in the box's
+/// frame: side grasps (the fingers horizontal into the box, the jaw closing horizontally, the box
+/// centre grip_depth beyond the gripper surface, any yaw about the box's vertical axis, at
+/// its centre, side_grasp_band), in the two rolls of the gripper about the fingers; and top
+/// grasps (the fingers down, the box's top 1 cm beyond the gripper surface, so the fingertips reach
+/// 5.5 cm down its sides; any yaw).
+inline humanoid::GraspRegions box_grasp_regions(const Vector3& size) {
+  humanoid::GraspRegions out;
+  const Vector3 z = Vector3::UnitX();  // the fingers' direction at yaw 0, into the box
+  for (const double s : {1.0, -1.0}) {
+    const Vector3 y = s * Vector3::UnitY();
+    Isometry3 box_T_hand = Isometry3::Identity();
+    box_T_hand.linear() << y.cross(z), y, z;
+    box_T_hand.translation() = -grip_depth * z;
+    out.push_back({"side", constraints::box_side_grasp_tsr(box_T_hand, 0.0, side_grasp_band)});
   }
-  for (int i = 0; i < top_yaws; ++i) {
-    const double th = 2.0 * pi * i / top_yaws;
-    const Vector3 x(std::cos(th), std::sin(th), 0), z(0, 0, -1);  // fingers down
-    Isometry3 object_T_hand = Isometry3::Identity();
-    object_T_hand.linear() << x, z.cross(x), z;
-    // The block's top 1 cm beyond the gripper surface: the fingertips reach 5.5 cm down its sides.
-    object_T_hand.translation() = Vector3(0, 0, 0.5 * height + 0.01);
-    out.emplace_back("top", object_T_hand.inverse());
-  }
+  const Vector3 x = Vector3::UnitX(), down = -Vector3::UnitZ();  // fingers down
+  Isometry3 box_T_hand = Isometry3::Identity();
+  box_T_hand.linear() << x, down.cross(x), down;
+  box_T_hand.translation() = Vector3(0, 0, 0.5 * size.z() + 0.01);
+  out.push_back({"top", constraints::box_top_grasp_tsr(box_T_hand)});
   return out;
 }
 
@@ -156,7 +160,7 @@ struct Robot {
   static walking::FootstepParams footstep_params() { return jvrc1::footstep_params(); }  // w7
   Index palm(Side s) const { return s == Side::left ? l_hand : r_hand; }                 // h3
   std::string_view palm_name(Side s) const { return s == Side::left ? left_hand_frame : right_hand_frame; }  // h3
-  static humanoid::BoxGrasps box_grasps(double height) { return jvrc1::box_grasps(height); }              // h4
+  static humanoid::GraspRegions box_grasp_regions(const Vector3& size) { return jvrc1::box_grasp_regions(size); }  // h4
   static humanoid::HandLayout hand_layout(Side s) { return jvrc1::hand_layout(s); }                            // h4
   static Isometry3 press_pose(const Vector3& p, double yaw) { return jvrc1::press_pose(p, yaw); }        // h5
   static double walking_height() { return jvrc1::walking_height; }                                      // h9
