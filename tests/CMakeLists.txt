@@ -98,7 +98,7 @@ endif()
 # Deferred routes fail on swap and puzzle by design (as in the paper): checked on blocks only.
 if(TARGET htamp-plan AND TARGET htamp-validate)
   # The JVRC-1's puzzle at seed 3: 15 % of its seeds time out in the search (85 % of 20 in
-  # benchmarks/run scenarios --robot jvrc1), seed 1 among them; this sweep is about valid plans.
+  # benchmarks/run scenarios --robot jvrc1: seeds 7, 16, 18); this sweep is about valid plans.
   foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt
               blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star:3)
     string(REPLACE ":" ";" parts ${run})

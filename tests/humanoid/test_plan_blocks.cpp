@@ -79,7 +79,9 @@ TEST_CASE("blocks: planned in the primitive backend and in FCL's own narrow phas
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   const drchubo::Robot& robot = test::drchubo_robot();
   humanoid::PlannerOptions options;
-  options.seed = 1;
+  // Three plans under the sanitizers: a seed whose search is short (17 expands fewest states of
+  // seeds 1-20), so that the stage stays within CI's time.
+  options.seed = 17;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   std::atomic<std::uint64_t> validator_calls{0};
   const backends::FclBackend validator({backends::FclPairPolicy::FclOnly, &validator_calls});
