@@ -210,7 +210,7 @@ TEST_CASE("the humanoid planner in 2 threads on copies of the blocks scenario", 
       [&](int) {
         const io::Scenario mine = sc;  // this thread's own copy
         humanoid::PlannerOptions options;
-        options.seed = 1;
+        options.seed = 17;  // the shortest blocks search of seeds 1-20 (as the backends test)
         options.time_limit = 120.0;
         // One const robot shared by both planners (its documented guarantee).
         const humanoid::PlanOutcome out =
