@@ -226,7 +226,7 @@ class HumanoidGeometry {
     const HandLayout layout = robot_->hand_layout(hand_side_);
     std::vector<std::size_t> usable;
     for (std::size_t r = 0; r < regions.size(); ++r) {
-      const Matrix3 world_R_hand = p.world_T_object.linear() * regions[r].region.w_T_e.linear();
+      const Matrix3 world_R_hand = p.world_T_object.linear() * constraints::pose_at(regions[r].region, Vector6::Zero()).linear();
       if (regions[r].kind != "side" || (world_R_hand * layout.side_up).z() >= 0.5) usable.push_back(r);
     }
     if (usable.empty())
