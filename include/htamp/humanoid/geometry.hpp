@@ -214,14 +214,12 @@ class HumanoidGeometry {
     if (!made.empty() && uniform(rng, 0.0, 1.0) < params_.grasp_reuse) return made[uniform_index(rng, made.size())];
     const ObjectPose& p = rec_.poses[pose];
     const io::TableSpec& table = sc_.tables[p.table];
-    const Pose2 local = table.pose.inverse() * planar_of(p.world_T_object);
-    const double reach[4] = {local.x + 0.5 * table.size.x(), 0.5 * table.size.x() - local.x,
-                             local.y + 0.5 * table.size.y(), 0.5 * table.size.y() - local.y};
+    const std::array<double, 4> reach = edge_distances(p);
     const double normal[4] = {0, pi, 0.5 * pi, -0.5 * pi};  // each edge's inward normal, table frame
     std::array<double, 4> aims{};
     std::size_t n_aims = 0;
     for (const int e : approachable_edges(p.table))
-      if (reach[e] <= params_.table_reach + params_.grasp_edge_slack) aims[n_aims++] = normal[e];
+      if (reach[static_cast<std::size_t>(e)] <= params_.table_reach + params_.grasp_edge_slack) aims[n_aims++] = normal[e];
     const std::vector<GraspRegion>& regions = regions_of_[object];
     const HandLayout layout = robot_->hand_layout(hand_side_);
     std::vector<std::size_t> usable;
@@ -268,17 +266,26 @@ class HumanoidGeometry {
   bool grasp_fits(std::size_t g, std::size_t pose) const {
     const ObjectPose& p = rec_.poses[pose];
     const io::TableSpec& table = sc_.tables[p.table];
-    const Pose2 local = table.pose.inverse() * planar_of(p.world_T_object);
     const Matrix3 world_R_palm = p.world_T_object.linear() * rec_.grasps[g].palm_T_object.inverse().linear();
     const bool side = rec_.grasps[g].kind == "side";
     if (side && (world_R_palm * robot_->hand_layout(hand_side_).side_up).z() < 0.5) return false;
     const Vector3 heading = world_R_palm * facing_axis(g);
     const Pose2 h = Pose2{0, 0, table.pose.yaw}.inverse() * Pose2{heading.x(), heading.y(), 0};
-    const double edges[4][3] = {{1, 0, local.x + 0.5 * table.size.x()}, {-1, 0, 0.5 * table.size.x() - local.x},
-                                {0, 1, local.y + 0.5 * table.size.y()}, {0, -1, 0.5 * table.size.y() - local.y}};
-    for (const auto& e : edges)
-      if (e[2] <= params_.table_reach + params_.grasp_edge_slack && h.x * e[0] + h.y * e[1] > 0.97) return true;
+    const std::array<double, 4> reach = edge_distances(p);
+    const double inward[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (std::size_t e = 0; e < 4; ++e)
+      if (reach[e] <= params_.table_reach + params_.grasp_edge_slack && h.x * inward[e][0] + h.y * inward[e][1] > 0.97)
+        return true;
     return false;
+  }
+
+  /// How far object pose p lies from each edge of its table (0: -x, 1: +x, 2: -y, 3: +y in the
+  /// table frame, as approachable_edges numbers them).
+  std::array<double, 4> edge_distances(const ObjectPose& p) const {
+    const io::TableSpec& table = sc_.tables[p.table];
+    const Pose2 local = table.pose.inverse() * planar_of(p.world_T_object);
+    return {local.x + 0.5 * table.size.x(), 0.5 * table.size.x() - local.x, local.y + 0.5 * table.size.y(),
+            0.5 * table.size.y() - local.y};
   }
 
   /// A grasp to place object i with, when the state does not say which: one that a sampled pick
