@@ -1,4 +1,4 @@
-// htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--seed N]
+// htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic rb|ff|add|max] [--seed N]
 //                          [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
 // Plans a scenario of the htamp-scenario/1 format with the robot its robot.model names (a bundled
@@ -35,6 +35,7 @@ struct Args {
   std::string scenario, out, svg, html, seeds, save_seeds;
   htamp::humanoid::RouteStrategy strategy = htamp::humanoid::RouteStrategy::Star;
   htamp::task::SearchControl search = htamp::humanoid::PlannerOptions{}.hbf.search;
+  htamp::task::HeuristicKind heuristic = htamp::humanoid::PlannerOptions{}.hbf.heuristic;
   std::uint64_t seed = 1;
   double time_limit = 60;
   bool quiet = false;
@@ -42,7 +43,7 @@ struct Args {
 
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr,
-               "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs]\n"
+               "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic rb|ff|add|max]\n"
                "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
                what.c_str());
@@ -68,6 +69,13 @@ Args parse(int argc, char** argv) {
       if (s == "ehc") a.search = htamp::task::SearchControl::EnforcedHillClimbing;
       else if (s == "gbfs") a.search = htamp::task::SearchControl::DeferredBestFirst;
       else usage_error("--search must be ehc (enforced hill climbing) or gbfs (deferred greedy best-first), not \"" + s + "\"");
+    } else if (arg == "--heuristic") {
+      const std::string s = value();
+      if (s == "rb") a.heuristic = htamp::task::HeuristicKind::RedBlack;
+      else if (s == "ff") a.heuristic = htamp::task::HeuristicKind::FF;
+      else if (s == "add") a.heuristic = htamp::task::HeuristicKind::Add;
+      else if (s == "max") a.heuristic = htamp::task::HeuristicKind::Max;
+      else usage_error("--heuristic must be rb (red-black), ff, add or max, not \"" + s + "\"");
     } else if (arg == "--seed") {
       const std::string s = value();
       const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), a.seed);
@@ -91,7 +99,7 @@ Args parse(int argc, char** argv) {
     } else if (arg == "--quiet") {
       a.quiet = true;
     } else if (arg == "--help" || arg == "-h") {
-      std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs]\n"
+      std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic rb|ff|add|max]\n"
                   "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
       std::exit(0);
@@ -168,6 +176,7 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   options.seed = args.seed;
   options.time_limit = args.time_limit;
   options.hbf.search = args.search;
+  options.hbf.heuristic = args.heuristic;
   const bool tty = !args.quiet && isatty(fileno(stderr));
   const auto t0 = htamp::Clock::now();
   if (tty) {

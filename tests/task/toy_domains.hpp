@@ -369,4 +369,82 @@ struct GateWorld : LineWorld {
 };
 static_assert(htamp::task::domain<GateWorld>);
 
+// ---------------------------------------------------------------------------------------------
+/// The puzzle in miniature, discrete: three rooms in a row (far 0, middle 1, near 2), a field in
+/// each doorway (far one on, near one off), a switch in the middle room that swaps them (the hand
+/// must be empty to press it), and one block to carry from far to near. The only plan sets the
+/// block down in the middle room while the switch is thrown back: 9 actions. Under the delete
+/// relaxation the hand is empty while it holds the block and both fields are off at once, so h_FF
+/// sees neither the set-down nor the second press; the red-black heuristic keeps the hand, the
+/// switch and the fields single-valued (`black`; false: no black variables, RedBlack = FF).
+struct DetourWorld {
+  using Value = int;
+  using Sampler = ListSampler<int>;
+  enum : TemplateId { move, carry, pick, place, press };
+  static constexpr VarId r = 0, h = 1, o = 2, sw = 3, f_far = 4, f_near = 5;
+  bool black = true;
+
+  std::vector<std::string> variables() const { return {"r", "h", "o", "sw", "f_far", "f_near"}; }
+  std::vector<VarId> black_variables() const {
+    if (!black) return {};
+    return {h, sw, f_far, f_near};
+  }
+  static VarId gate(int a, int b) { return std::min(a, b) == 0 ? f_far : f_near; }
+
+  std::vector<ActionTemplate<int>> templates() const {
+    return {
+        {"move", {{"a", "room"}, {"b", "room"}},
+         [](const std::vector<int>& a, ActionBody<int>& x) {
+           x.require(r, a[0]).require_none(h).require(gate(a[0], a[1]), 0).assign(r, a[1]);
+         }},
+        {"carry", {{"a", "room"}, {"b", "room"}},
+         [](const std::vector<int>& a, ActionBody<int>& x) {
+           x.require(r, a[0]).require(h, 0).require(gate(a[0], a[1]), 0).assign(r, a[1]);
+         }},
+        {"pick", {{"l", "room"}},
+         [](const std::vector<int>& a, ActionBody<int>& x) {
+           x.require(r, a[0]).require_none(h).require(o, a[0]).assign(h, 0).assign_none(o);
+         }},
+        {"place", {{"l", "room"}},
+         [](const std::vector<int>& a, ActionBody<int>& x) {
+           x.require(r, a[0]).require(h, 0).assign_none(h).assign(o, a[0]);
+         }},
+        {"press", {{"v", "switch"}},
+         [](const std::vector<int>& a, ActionBody<int>& x) {
+           x.require(r, 1).require_none(h).require(sw, 1 - a[0]);
+           x.assign(sw, a[0]).assign(f_far, 1 - a[0]).assign(f_near, a[0]);
+         }},
+    };
+  }
+  std::vector<std::optional<int>> initial_state() const { return {1, std::nullopt, 0, 0, 1, 0}; }
+  std::vector<ConditionSpec<int>> goal() const { return {ConditionSpec<int>::equals(o, 2)}; }
+  std::size_t hash_value(int v) const { return std::hash<int>{}(v); }
+  bool test(TestKind, const std::vector<int>&, const std::optional<int>&) const { return false; }
+  std::optional<VarId> conditioned_on(const ConditionSpec<int>&) const { return std::nullopt; }
+
+  /// Every action whose effect makes c true.
+  Sampler make_sampler(const ConditionSpec<int>& c, const std::optional<int>*) const {
+    Sampler s;
+    auto add = [&](TemplateId t, std::vector<int> args) { s.achievers.push_back({t, std::move(args)}); };
+    const std::vector<std::pair<int, int>> doors{{0, 1}, {1, 0}, {1, 2}, {2, 1}};
+    switch (c.var) {
+      case r:
+        for (const auto& [a, b] : doors)
+          if (b == *c.value) add(move, {a, b}), add(carry, {a, b});
+        break;
+      case h:
+        for (int l = 0; l < 3; ++l) add(c.value ? pick : place, {l});
+        break;
+      case o:
+        if (c.value) add(place, {*c.value});
+        else for (int l = 0; l < 3; ++l) add(pick, {l});
+        break;
+      default:  // sw, f_far, f_near: the press that sets it
+        add(press, {c.var == sw ? *c.value : c.var == f_near ? *c.value : 1 - *c.value});
+    }
+    return s;
+  }
+};
+static_assert(htamp::task::domain<DetourWorld>);
+
 }  // namespace toy

@@ -72,6 +72,15 @@ class HumanoidDomain {
     return v;
   }
 
+  /// Task requirement 10: the hand holds one object, a button is down or up, a field on or off;
+  /// the red-black heuristic keeps these single-valued (stances, grasps and poses stay relaxed).
+  std::vector<task::VarId> black_variables() const {
+    std::vector<task::VarId> v{h};
+    for (std::size_t k = 0; k < geo_->button_count(); ++k) v.push_back(b(k));
+    for (std::size_t m = 0; m < geo_->field_count(); ++m) v.push_back(f(m));
+    return v;
+  }
+
   std::vector<std::optional<Value>> initial_state() const {
     std::vector<std::optional<Value>> s{Value::stance(geo_->start_stance()), std::nullopt, std::nullopt};
     for (std::size_t i = 0; i < geo_->object_count(); ++i) s.push_back(Value::pose(geo_->initial_pose(i)));

@@ -61,6 +61,10 @@ struct SampleContext {
 ///  8. A sampler may be expensive (IK, motion planning) and may fail; the planner bounds how often it
 ///     calls samplers per evaluation and reuses every produced action from every later state.
 ///  9. Optional: a sampler with `std::string name() const` reports its statistics under that name.
+/// 10. Optional: `std::vector<VarId> black_variables() const` names the variables the red-black
+///     heuristic (HeuristicKind::RedBlack) keeps single-valued: those whose one-value-at-a-time
+///     nature the plan must work around (a hand holds one thing; a switch is up or down). Without
+///     it, RedBlack is h_FF.
 template <class D>
 concept domain =
     std::equality_comparable<typename D::Value> && std::copy_constructible<typename D::Value> &&

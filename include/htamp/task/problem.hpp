@@ -38,6 +38,13 @@ class Problem {
     for (const auto& v : init) ids.push_back(values_.intern(v));
     initial_ = State(std::move(ids));
     for (const auto& g : d.goal()) goal_.push_back(condition(g));
+    black_.assign(variables_.size(), 0);
+    if constexpr (requires { { d.black_variables() } -> std::convertible_to<std::vector<VarId>>; }) {
+      for (VarId x : d.black_variables()) {
+        HTAMP_CHECK(x < variables_.size(), "black_variables() names a variable that does not exist");
+        black_[x] = 1;
+      }
+    }
     HTAMP_CHECK(normalize(goal_), "the goal asks two different values of one variable");
   }
 
@@ -46,6 +53,9 @@ class Problem {
   const std::vector<ActionTemplate<Value>>& templates() const noexcept { return templates_; }
   const State& initial_state() const noexcept { return initial_; }
   const std::vector<Condition>& goal() const noexcept { return goal_; }
+  /// Per variable: 1 if the domain names it black (requirement 10), the red-black heuristic's
+  /// single-valued variables.
+  const std::vector<char>& black_variables() const noexcept { return black_; }
 
   ValueId intern(const std::optional<Value>& v) { return values_.intern(v); }
   const std::optional<Value>& value(ValueId id) const { return values_[id]; }
@@ -143,6 +153,7 @@ class Problem {
   std::vector<ActionTemplate<Value>> templates_;
   State initial_;
   std::vector<Condition> goal_;
+  std::vector<char> black_;
   std::vector<TestEntry> tests_;
   std::map<std::vector<ValueId>, TestId> test_index_;
   std::unordered_map<std::uint64_t, bool> cache_;  // lookups only

@@ -4,7 +4,9 @@
 //    grown from the goal; one graph shared by every search state, so an action sampled once (a pick
 //    with its standing trajectories, say) is reconsidered from every later state;
 //  - forward relaxed reachability from a state over the graph's actions (delete relaxation), giving
-//    h_add / h_max, the relaxed plan and h_FF, and which conditions are still unreached.
+//    h_add / h_max, the relaxed plan and h_FF, and which conditions are still unreached;
+//  - the red-black value of that relaxed plan (red_black_value): the plan replayed with the
+//    domain's black variables (the hand, buttons, force fields) keeping one value at a time.
 
 #include <algorithm>
 #include <cstdint>
@@ -32,7 +34,9 @@ using SamplerId = std::uint32_t;
 inline constexpr std::uint32_t no_id = std::numeric_limits<std::uint32_t>::max();
 inline constexpr double infinity = std::numeric_limits<double>::infinity();
 
-enum class HeuristicKind { FF, Add, Max };
+/// FF: the relaxed plan's cost (Hoffmann and Nebel 2001); Add, Max: h_add, h_max of the goal;
+/// RedBlack: the relaxed plan repaired for the domain's black variables (red_black_value).
+enum class HeuristicKind { FF, Add, Max, RedBlack };
 
 /// Statistics of the samplers that share a name (the sampler's `name()`, or "achieve <variable>").
 struct SamplerStats {
@@ -229,14 +233,230 @@ struct RelaxedResult {
   bool goal_reachable = false;
   double goal_cost = infinity;  ///< h_add (FF, Add) or h_max (Max) of the goal
   double h_ff = infinity;       ///< cost of the relaxed plan
+  double h_rb = infinity;       ///< red_black_value of the relaxed plan (RedBlack only)
+  std::vector<double> cond_cost;       ///< per condition: its h_add (h_max) from the state
   std::vector<ActionId> relaxed_plan;  ///< in the order the actions became reachable
   std::vector<char> cond_reached;      ///< per condition: reachable under the delete relaxation
   std::vector<char> cond_satisfied;    ///< per condition: true in the state itself
   std::vector<ActionId> applicable;    ///< graph actions applicable in the state, by id
   bool interrupted = false;            ///< the stop condition ended the pass: nothing above is final
 
-  double value(HeuristicKind k) const { return k == HeuristicKind::FF ? h_ff : goal_cost; }
+  double value(HeuristicKind k) const {
+    switch (k) {
+      case HeuristicKind::FF: return h_ff;
+      case HeuristicKind::RedBlack: return h_rb;
+      case HeuristicKind::Add:
+      case HeuristicKind::Max: break;
+    }
+    return goal_cost;
+  }
 };
+
+/// The red-black value of a relaxed plan (after Katz, Hoffmann and Domshlak, "Red-black relaxed
+/// plan heuristics", AAAI 2013; and Domshlak, Hoffmann, Katz, AIJ 2015). The domain's black
+/// variables (Problem::black_variables(): the hand, buttons, force fields) keep one value at a
+/// time; the others (red) keep every value they had, as in the delete relaxation. The relaxed plan
+/// is replayed in its order under these semantics; where an action's black conditions do not hold,
+/// the cheapest repair is inserted first: a sequence of graph actions that change black variables
+/// (place the block to free the hand, press the button back), found by Dijkstra over the black
+/// variables' values. A repair step's red conditions that do not hold yet are paid at their h_add
+/// from s and granted. So a plan that needs the hand twice, or a field both on and off, costs what
+/// the detour costs, where h_FF sees it for free. Without black variables this is h_FF. A repair
+/// the graph cannot make (its actions are not sampled yet) costs one step per unmet condition.
+/// Before repairing, an action with the same effects whose conditions already hold is taken
+/// instead. Called by the search once per evaluation (RelaxedResult::h_rb), not per relaxation.
+template <domain D>
+double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State& s, const RelaxedResult& r) {
+  if (!r.goal_reachable) return infinity;
+  const std::vector<char>& black = p.black_variables();
+  const auto& conds = g.conditions();
+  const auto& actions = g.actions();
+  auto oracle = p.oracle();
+  std::vector<VarId> black_vars;
+  for (VarId x = 0; x < s.size(); ++x)
+    if (black[x]) black_vars.push_back(x);
+  if (black_vars.empty()) return r.h_ff;
+
+  // The red-black state: black variables' current values, red variables' values so far, and the
+  // red conditions a repair granted.
+  std::vector<ValueId> current(s.values().begin(), s.values().end());
+  std::vector<std::vector<ValueId>> red(s.size());
+  for (VarId x = 0; x < s.size(); ++x)
+    if (!black[x]) red[x].push_back(s[x]);
+  std::vector<char> granted(conds.size(), 0);
+  auto red_holds = [&](CondId c) {
+    if (granted[c]) return true;
+    for (ValueId v : red[conds[c].var])
+      if (holds_for_value(conds[c], v, oracle)) return true;
+    return false;
+  };
+  auto apply_rb = [&](ActionId a) {
+    for (const auto& e : actions[a].eff) {
+      if (black[e.var]) current[e.var] = e.value;
+      else if (std::find(red[e.var].begin(), red[e.var].end(), e.value) == red[e.var].end())
+        red[e.var].push_back(e.value);
+    }
+  };
+  // The actions that change a black variable: the only ones a repair needs.
+  std::vector<ActionId> changers;
+  for (ActionId a = 0; a < actions.size(); ++a)
+    for (const auto& e : actions[a].eff)
+      if (black[e.var]) {
+        changers.push_back(a);
+        break;
+      }
+
+  // Dijkstra over black assignments (the black variables' values, in black_vars order) from
+  // `current` to one where every condition of `need` holds. Returns the repair's cost, or infinity.
+  using Key = std::vector<ValueId>;
+  auto repair = [&](const std::vector<CondId>& need) -> double {
+    auto key_of = [&](const std::vector<ValueId>& full) {
+      Key k;
+      k.reserve(black_vars.size());
+      for (VarId x : black_vars) k.push_back(full[x]);
+      return k;
+    };
+    auto black_value = [&](const Key& k, VarId x) {
+      const auto i = std::lower_bound(black_vars.begin(), black_vars.end(), x) - black_vars.begin();
+      return k[static_cast<std::size_t>(i)];
+    };
+    auto satisfied = [&](const Key& k) {
+      for (CondId c : need)
+        if (!holds_for_value(conds[c], black_value(k, conds[c].var), oracle)) return false;
+      return true;
+    };
+    struct Node {
+      Key key;
+      double cost;
+      std::uint32_t parent;
+      ActionId via;
+    };
+    std::vector<Node> nodes{{key_of(current), 0.0, no_id, no_id}};
+    std::map<Key, std::uint32_t> index{{nodes[0].key, 0}};
+    std::vector<char> closed;
+    using Entry = std::pair<double, std::uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+    heap.emplace(0.0, 0);
+    constexpr std::size_t max_nodes = 512;  // black state spaces here are tens of assignments
+    while (!heap.empty()) {
+      const auto [cost, n] = heap.top();
+      heap.pop();
+      if (n < closed.size() && closed[n]) continue;
+      if (closed.size() <= n) closed.resize(n + 1, 0);
+      closed[n] = 1;
+      if (satisfied(nodes[n].key)) {
+        // Replay the path: black effects, red effects, granted red conditions.
+        std::vector<std::uint32_t> path;
+        for (std::uint32_t m = n; nodes[m].parent != no_id; m = nodes[m].parent) path.push_back(m);
+        for (auto it = path.rbegin(); it != path.rend(); ++it) {
+          const ActionId a = nodes[*it].via;
+          for (CondId c : g.action_conditions(a))
+            if (!black[conds[c].var]) granted[c] = 1;
+          apply_rb(a);
+        }
+        return nodes[n].cost;
+      }
+      if (nodes.size() >= max_nodes) continue;
+      const Key here = nodes[n].key;
+      for (ActionId a : changers) {
+        double extra = 0;
+        bool ok = true;
+        for (CondId c : g.action_conditions(a)) {
+          const Condition& cd = conds[c];
+          if (black[cd.var]) {
+            ok = holds_for_value(cd, black_value(here, cd.var), oracle);
+          } else if (!red_holds(c)) {
+            ok = r.cond_reached[c] != 0;
+            extra += r.cond_cost[c];
+          }
+          if (!ok) break;
+        }
+        if (!ok) continue;
+        Key next = here;
+        for (const auto& e : actions[a].eff)
+          if (black[e.var])
+            next[static_cast<std::size_t>(std::lower_bound(black_vars.begin(), black_vars.end(), e.var) -
+                                          black_vars.begin())] = e.value;
+        const double c2 = cost + actions[a].cost + extra;
+        auto [it, inserted] = index.emplace(next, static_cast<std::uint32_t>(nodes.size()));
+        if (inserted) {
+          nodes.push_back({std::move(next), c2, n, a});
+        } else if (c2 < nodes[it->second].cost && !(it->second < closed.size() && closed[it->second])) {
+          nodes[it->second].cost = c2;
+          nodes[it->second].parent = n;
+          nodes[it->second].via = a;
+        } else {
+          continue;
+        }
+        heap.emplace(c2, it->second);
+      }
+    }
+    return infinity;
+  };
+
+  double h = 0;
+  std::vector<CondId> need;
+  // When a black condition of cs fails, `need` is all of cs's black conditions: the repair must
+  // leave the ones that hold holding (the hand on the block while the switch is thrown back).
+  auto unmet_black = [&](const std::vector<CondId>& cs) {
+    need.clear();
+    bool unmet = false;
+    for (CondId c : cs)
+      if (black[conds[c].var]) {
+        need.push_back(c);
+        unmet = unmet || !holds_for_value(conds[c], current[conds[c].var], oracle);
+      }
+    if (!unmet) need.clear();
+    return unmet;
+  };
+  auto settle = [&](const std::vector<CondId>& cs) {
+    if (!unmet_black(cs)) return;
+    const double fix = repair(need);
+    if (fix < infinity) {
+      h += fix;
+      return;
+    }
+    // No repair in the graph as it stands: one step per unmet condition, and the equalities set.
+    h += static_cast<double>(need.size());
+    for (CondId c : need)
+      if (!conds[c].is_test()) current[conds[c].var] = conds[c].value;
+  };
+  // A substitute for relaxed-plan action a whose black conditions fail: an action with the same
+  // effects whose conditions hold as things are (carry the block where the relaxed plan walked
+  // with an empty hand, which h_add preferred because the hand was also empty).
+  std::unordered_map<std::uint64_t, std::vector<ActionId>> by_first_effect;  // lookups only
+  auto substitute = [&](ActionId a) -> ActionId {
+    if (actions[a].eff.empty()) return no_id;
+    if (by_first_effect.empty())
+      for (ActionId b = 0; b < actions.size(); ++b)
+        if (!actions[b].eff.empty())
+          by_first_effect[(static_cast<std::uint64_t>(actions[b].eff[0].var) << 32) | actions[b].eff[0].value].push_back(b);
+    const auto& e0 = actions[a].eff[0];
+    const auto it = by_first_effect.find((static_cast<std::uint64_t>(e0.var) << 32) | e0.value);
+    ActionId best = no_id;
+    for (ActionId b : it->second) {
+      if (b == a || actions[b].eff != actions[a].eff || (best != no_id && actions[b].cost >= actions[best].cost)) continue;
+      bool ok = true;
+      for (CondId c : g.action_conditions(b)) {
+        const Condition& cd = conds[c];
+        ok = black[cd.var] ? holds_for_value(cd, current[cd.var], oracle) : red_holds(c);
+        if (!ok) break;
+      }
+      if (ok) best = b;
+    }
+    return best;
+  };
+  // The replay, in the relaxed plan's order (the order its actions became reachable).
+  for (ActionId a : r.relaxed_plan) {
+    if (unmet_black(g.action_conditions(a)))
+      if (const ActionId b = substitute(a); b != no_id) a = b;
+    settle(g.action_conditions(a));
+    h += actions[a].cost;
+    apply_rb(a);
+  }
+  settle(g.goal());
+  return h;
+}
 
 /// Relaxed forward reachability over the graph's actions from s (a generalized Dijkstra over facts
 /// `var = value`): a condition is reached by the cheapest reached fact that satisfies it (a test
@@ -270,7 +490,8 @@ RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p,
     if (ok) r.applicable.push_back(a);
   }
 
-  std::vector<double> cond_cost(nc, infinity);
+  std::vector<double>& cond_cost = r.cond_cost;
+  cond_cost.assign(nc, infinity);
   std::vector<std::uint32_t> cond_support(nc, no_id);  // the fact that reached it
   std::vector<std::uint32_t> remaining(na);
   std::vector<double> acc(na, 0.0);

@@ -59,6 +59,7 @@ struct HbfStats {
   std::size_t expansions = 0;    ///< states popped and evaluated (re-expansions included)
   std::size_t evaluations = 0;
   std::size_t reexpansions = 0;
+  std::size_t fallbacks = 0;     ///< enforced hill climbing: plateaus exhausted, finished by deferred GBFS
   std::size_t generated = 0;     ///< new search states
   std::size_t duplicate_states = 0;
   std::size_t macros = 0;        ///< helpful macros proposed
@@ -220,7 +221,12 @@ class HbfSearch {
   // --- HBF step 3: successors: helpful macros, helpful actions, other applicable actions ---------
   Evaluation evaluate(const State& s, std::size_t previous_expansions) {
     ++stats_.evaluations;
-    const RelaxedResult r = grow_backward_graph(s, previous_expansions);
+    RelaxedResult r = grow_backward_graph(s, previous_expansions);
+    if (params_.heuristic == HeuristicKind::RedBlack && r.goal_reachable) {
+      const auto t0 = Clock::now();
+      r.h_rb = red_black_value(graph_, problem_, s, r);
+      stats_.heuristic_seconds += seconds_since(t0);
+    }
     const std::size_t this_evaluation = stats_.evaluations;
     sampled_in_.resize(graph_.actions().size(), this_evaluation);  // the actions just sampled
     Evaluation ev;
@@ -378,10 +384,10 @@ class HbfSearch {
           if (reexpansion) ++stats_.reexpansions;
           ++nodes_[id].expansions;
         }
-        if (id == 0 && !best_h) stats_.initial_h = ev.h;
+        if (id == 0 && stats_.initial_h == infinity) stats_.initial_h = ev.h;
         stats_.best_h = std::min(stats_.best_h, ev.h);
         if (id == current && !best_h) best_h = ev.h;
-        if (id != current && ev.h < *best_h) {
+        if (id != current && ev.h < best_h.value_or(infinity)) {
           current = id;
           best_h = ev.h;
           pending = std::move(ev);
@@ -400,7 +406,14 @@ class HbfSearch {
         if (id == current && ev.can_produce) queue.push_back(current);
         report_progress(queue.size());
       }
-      if (!improved) return finish(Status::NoSolution, no_id);
+      if (!improved) {
+        // The plateau is exhausted: the climb committed to a state whose reachable states, with
+        // every sampler that could serve them run dry, hold nothing better. That proves nothing
+        // about the problem, so finish with the complete search from the start (as FF does),
+        // over the same graph.
+        ++stats_.fallbacks;
+        return deferred_best_first();
+      }
     }
   }
 

@@ -1,0 +1,109 @@
+// The red-black heuristic (task/reachability.hpp, red_black_value) against h_FF on the detour
+// world (toy_domains.hpp): where the delete relaxation misleads greedy search, and where keeping
+// the hand, the switch and the fields single-valued does not.
+#include <catch2/catch.hpp>
+
+#include "htamp/task/task.hpp"
+#include "task/toy_domains.hpp"
+
+using namespace htamp::task;
+using W = toy::DetourWorld;
+
+namespace {
+
+// The only plan: throw the switch, fetch the block, set it down in the middle, throw the switch
+// back, carry the block on.
+const std::vector<ActionSpec<int>> detour_plan{
+    {W::press, {1}}, {W::move, {1, 0}}, {W::pick, {0}},  {W::carry, {0, 1}}, {W::place, {1}},
+    {W::press, {0}}, {W::pick, {1}},    {W::carry, {1, 2}}, {W::place, {2}}};
+
+double h_of(const ReachabilityGraph<W>& g, Problem<W>& p, const State& s, HeuristicKind kind) {
+  RelaxedResult r = relaxed_reachability(g, p, s, kind);
+  if (kind == HeuristicKind::RedBlack) r.h_rb = red_black_value(g, p, s, r);
+  return r.value(kind);
+}
+
+/// h along the plan, over a graph holding every ground action of the world.
+std::vector<double> h_along_plan(const W& w, HeuristicKind kind) {
+  Problem<W> p(w);
+  ReachabilityGraph<W> g(p);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      if (a != b && (a == 1 || b == 1)) {
+        g.add_action(p.instantiate({W::move, {a, b}}));
+        g.add_action(p.instantiate({W::carry, {a, b}}));
+      }
+  for (int l = 0; l < 3; ++l) {
+    g.add_action(p.instantiate({W::pick, {l}}));
+    g.add_action(p.instantiate({W::place, {l}}));
+  }
+  for (int v = 0; v < 2; ++v) g.add_action(p.instantiate({W::press, {v}}));
+  std::vector<double> hs;
+  State s = p.initial_state();
+  auto oracle = p.oracle();
+  for (const auto& step : detour_plan) {
+    hs.push_back(h_of(g, p, s, kind));
+    const ActionInstance a = p.instantiate(step);
+    REQUIRE(applicable(a, s, oracle));
+    s = apply(a, std::move(s));
+  }
+  REQUIRE(p.goal_holds(s));
+  hs.push_back(h_of(g, p, s, kind));
+  return hs;
+}
+
+}  // namespace
+
+TEST_CASE("Red-black: on the detour world the repair sees the set-down and the second press that h_FF misses",
+          "[task][heuristic][redblack]") {
+  const W w;
+  const std::vector<double> ff = h_along_plan(w, HeuristicKind::FF);
+  const std::vector<double> rb = h_along_plan(w, HeuristicKind::RedBlack);
+  CAPTURE(ff, rb);
+  REQUIRE(ff.size() == detour_plan.size() + 1);
+  // h_FF from the start: press, walk, pick, walk, place (5 of the 9 actions).
+  CHECK(ff[0] == 5.0);
+  // Red-black: the same plan replayed with one hand and one switch position. The walk to the near
+  // room finds the field on and the hand full, so the repair sets the block down and presses the
+  // switch back: 7 of the true 9 (the robot's room stays red, so the walk back is not seen).
+  CHECK(rb[0] == 7.0);
+  for (std::size_t i = 0; i < ff.size(); ++i) CHECK(rb[i] >= ff[i]);  // repairs only add actions
+  CHECK(rb.back() == 0.0);
+  // Once the switch is back (step 6) nothing needs repairing: the two agree.
+  for (std::size_t i = 6; i < ff.size(); ++i) CHECK(rb[i] == ff[i]);
+  // Without black variables, RedBlack is h_FF.
+  W all_red;
+  all_red.black = false;
+  CHECK(h_along_plan(all_red, HeuristicKind::RedBlack) == ff);
+}
+
+TEST_CASE("Red-black: h_FF misleads enforced hill climbing on the detour world, the red-black heuristic does not",
+          "[task][heuristic][redblack][hbf]") {
+  const W w;
+  auto solve = [&](SearchControl c, HeuristicKind k) {
+    HbfParams params;
+    params.search = c;
+    params.heuristic = k;
+    htamp::Rng rng(1);
+    auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
+    REQUIRE(r.solved());
+    const auto replay = replay_plan(w, r.plan);
+    REQUIRE(replay.valid);
+    REQUIRE(replay.reaches_goal);
+    return r;
+  };
+  // Enforced hill climbing with h_FF commits to a state whose plateau holds nothing better (every
+  // sampler runs dry) and needs the complete fallback; with red-black the climb gets there itself.
+  const auto ehc_ff = solve(SearchControl::EnforcedHillClimbing, HeuristicKind::FF);
+  const auto ehc_rb = solve(SearchControl::EnforcedHillClimbing, HeuristicKind::RedBlack);
+  CHECK(ehc_ff.stats.fallbacks == 1);
+  CHECK(ehc_rb.stats.fallbacks == 0);
+  // Deferred greedy best-first search finds the 9-action plan with either, evaluating no more
+  // states with red-black.
+  const auto gbfs_ff = solve(SearchControl::DeferredBestFirst, HeuristicKind::FF);
+  const auto gbfs_rb = solve(SearchControl::DeferredBestFirst, HeuristicKind::RedBlack);
+  INFO("expansions: h_FF " << gbfs_ff.stats.expansions << ", red-black " << gbfs_rb.stats.expansions);
+  CHECK(gbfs_rb.stats.expansions <= gbfs_ff.stats.expansions);
+  CHECK(gbfs_ff.plan.size() == detour_plan.size());
+  CHECK(gbfs_rb.plan.size() == detour_plan.size());
+}
