@@ -127,6 +127,19 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                      -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
     set_tests_properties(cli/deferred_reason_${scenario} PROPERTIES TIMEOUT 300)
   endforeach()
+  # The red-black heuristic on the command line: the puzzle solved with it (JVRC-1, seed 1, about
+  # 2 s), and a heuristic it does not know refused as bad input.
+  add_test(NAME cli/heuristic_rb_puzzle
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan>
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/puzzle_jvrc1.json;--heuristic;rb;--seed;1;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/heuristic_rb.plan.json"
+                   -DEXPECT=0 "-DMATCH=seed 1: solved"
+                   -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
+  set_tests_properties(cli/heuristic_rb_puzzle PROPERTIES TIMEOUT 300)
+  add_test(NAME cli/heuristic_bad_value
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan>
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json;--heuristic;lama"
+                   -DEXPECT=2 "-DMATCH=--heuristic must be rb .red-black., ff, add or max, not .lama."
+                   -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
   # A URDF variant of the DRC-HUBO planned and validated; its grasp seeds saved and read back.
   add_test(NAME cli/urdf_variant_and_seed_file
            COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan> -DVALIDATE=$<TARGET_FILE:htamp-validate>

@@ -4,7 +4,8 @@
 // graph with the samplers (grow_backward_graph), then computes relaxed forward reachability from
 // the state (relaxed_reachability: h_FF, helpful actions), then proposes successors (helpful macros,
 // helpful actions, the other applicable actions of the graph). Two search controls: deferred greedy
-// best-first search (the paper's default) and enforced hill climbing.
+// best-first search (the paper's default) and enforced hill climbing, which finishes with the
+// former when a plateau is exhausted.
 
 #include <algorithm>
 #include <cstdint>
@@ -360,7 +361,8 @@ class HbfSearch {
   // --- Search control 2: enforced hill climbing ---------------------------------------------------
   // Breadth-first from the current state until a state with a strictly better h is found, then commit
   // to it. The round's initial state stays in the queue while its samplers can produce, so a plateau
-  // is left through new samples rather than declared a dead end.
+  // is left through new samples rather than declared a dead end; an exhausted one hands over to
+  // deferred_best_first.
   HbfResult<Value> enforced_hill_climbing() {
     std::uint32_t current = 0;
     std::optional<double> best_h;
