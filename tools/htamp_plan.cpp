@@ -1,4 +1,4 @@
-// htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic rb|ff|add|max] [--seed N]
+// htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max] [--seed N]
 //                          [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
 // Plans a scenario of the htamp-scenario/1 format with the robot its robot.model names (a bundled
@@ -43,7 +43,7 @@ struct Args {
 
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr,
-               "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic rb|ff|add|max]\n"
+               "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max]\n"
                "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
                what.c_str());
@@ -99,7 +99,7 @@ Args parse(int argc, char** argv) {
     } else if (arg == "--quiet") {
       a.quiet = true;
     } else if (arg == "--help" || arg == "-h") {
-      std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic rb|ff|add|max]\n"
+      std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max]\n"
                   "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
       std::exit(0);
