@@ -42,10 +42,17 @@ struct ListSampler {
   std::string name() const { return label; }
 };
 
+/// What the discrete toys (integer values, no lazy tests, no state-conditioned samplers) share.
+struct DiscreteToy {
+  std::size_t hash_value(int v) const { return std::hash<int>{}(v); }
+  bool test(TestKind, const std::vector<int>&, const std::optional<int>&) const { return false; }
+  std::optional<VarId> conditioned_on(const ConditionSpec<int>&) const { return std::nullopt; }
+};
+
 // ---------------------------------------------------------------------------------------------
 /// Blocks world with one hand. Variables: pos[b] (the block under b, or table; None while held),
 /// top[b] (the block on b; None when clear), hand (the held block; None when empty).
-struct BlocksWorld {
+struct BlocksWorld : DiscreteToy {
   using Value = int;
   using Sampler = ListSampler<int>;
   static constexpr int table = -1;
@@ -118,9 +125,6 @@ struct BlocksWorld {
       if (goal_below[b] != any) g.push_back(ConditionSpec<int>::equals(pos(b), goal_below[b]));
     return g;
   }
-  std::size_t hash_value(int v) const { return std::hash<int>{}(v); }
-  bool test(TestKind, const std::vector<int>&, const std::optional<int>&) const { return false; }
-  std::optional<VarId> conditioned_on(const ConditionSpec<int>&) const { return std::nullopt; }
 
   /// Every action whose effect makes c true.
   Sampler make_sampler(const ConditionSpec<int>& c, const std::optional<int>*) const {
@@ -377,7 +381,7 @@ static_assert(htamp::task::domain<GateWorld>);
 /// relaxation the hand is empty while it holds the block and both fields are off at once, so h_FF
 /// sees neither the set-down nor the second press; the red-black heuristic keeps the hand, the
 /// switch and the fields single-valued (`black`; false: no black variables, RedBlack = FF).
-struct DetourWorld {
+struct DetourWorld : DiscreteToy {
   using Value = int;
   using Sampler = ListSampler<int>;
   enum : TemplateId { move, carry, pick, place, press };
@@ -418,9 +422,6 @@ struct DetourWorld {
   }
   std::vector<std::optional<int>> initial_state() const { return {1, std::nullopt, 0, 0, 1, 0}; }
   std::vector<ConditionSpec<int>> goal() const { return {ConditionSpec<int>::equals(o, 2)}; }
-  std::size_t hash_value(int v) const { return std::hash<int>{}(v); }
-  bool test(TestKind, const std::vector<int>&, const std::optional<int>&) const { return false; }
-  std::optional<VarId> conditioned_on(const ConditionSpec<int>&) const { return std::nullopt; }
 
   /// Every action whose effect makes c true.
   Sampler make_sampler(const ConditionSpec<int>& c, const std::optional<int>*) const {

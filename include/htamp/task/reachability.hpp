@@ -273,8 +273,9 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
   const auto& actions = g.actions();
   auto oracle = p.oracle();
   std::vector<VarId> black_vars;
+  std::vector<std::size_t> slot(s.size(), 0);  // a black variable's index in black_vars (and in a Key)
   for (VarId x = 0; x < s.size(); ++x)
-    if (black[x]) black_vars.push_back(x);
+    if (black[x]) slot[x] = black_vars.size(), black_vars.push_back(x);
   if (black_vars.empty()) return r.h_ff;
 
   // The red-black state: black variables' current values, red variables' values so far, and the
@@ -316,10 +317,7 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
       for (VarId x : black_vars) k.push_back(full[x]);
       return k;
     };
-    auto black_value = [&](const Key& k, VarId x) {
-      const auto i = std::lower_bound(black_vars.begin(), black_vars.end(), x) - black_vars.begin();
-      return k[static_cast<std::size_t>(i)];
-    };
+    auto black_value = [&](const Key& k, VarId x) { return k[slot[x]]; };
     auto satisfied = [&](const Key& k) {
       for (CondId c : need)
         if (!holds_for_value(conds[c], black_value(k, conds[c].var), oracle)) return false;
@@ -330,10 +328,10 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
       double cost;
       std::uint32_t parent;
       ActionId via;
+      bool closed = false;
     };
     std::vector<Node> nodes{{key_of(current), 0.0, no_id, no_id}};
     std::map<Key, std::uint32_t> index{{nodes[0].key, 0}};
-    std::vector<char> closed;
     using Entry = std::pair<double, std::uint32_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
     heap.emplace(0.0, 0);
@@ -341,9 +339,8 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
     while (!heap.empty()) {
       const auto [cost, n] = heap.top();
       heap.pop();
-      if (n < closed.size() && closed[n]) continue;
-      if (closed.size() <= n) closed.resize(n + 1, 0);
-      closed[n] = 1;
+      if (nodes[n].closed) continue;
+      nodes[n].closed = true;
       if (satisfied(nodes[n].key)) {
         // Replay the path: black effects, red effects, granted red conditions.
         std::vector<std::uint32_t> path;
@@ -375,13 +372,12 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
         Key next = here;
         for (const auto& e : actions[a].eff)
           if (black[e.var])
-            next[static_cast<std::size_t>(std::lower_bound(black_vars.begin(), black_vars.end(), e.var) -
-                                          black_vars.begin())] = e.value;
+            next[slot[e.var]] = e.value;
         const double c2 = cost + actions[a].cost + extra;
         auto [it, inserted] = index.emplace(next, static_cast<std::uint32_t>(nodes.size()));
         if (inserted) {
           nodes.push_back({std::move(next), c2, n, a});
-        } else if (c2 < nodes[it->second].cost && !(it->second < closed.size() && closed[it->second])) {
+        } else if (c2 < nodes[it->second].cost && !nodes[it->second].closed) {
           nodes[it->second].cost = c2;
           nodes[it->second].parent = n;
           nodes[it->second].via = a;
