@@ -3,8 +3,9 @@
 // htamp-scenario/1 scenario with the robot's full model and link geometry, in a collision world of
 // its own (htamp-validate builds it in FCL with every pair through FCL's narrow phase). Generic over
 // the robot (humanoid_robot) and the backend. It calls no planner and trusts nothing the plan says
-// about itself: the world state is rebuilt action by action from the scenario, every configuration
-// goes through forward kinematics, every route is sampled densely. docs/validate.md states each
+// about itself: the world state is rebuilt action by action from the scenario (the discrete state by
+// the one replay, io::apply_action; the 3-D poses by its own forward kinematics), every
+// configuration goes through forward kinematics, every route is sampled densely. docs/validate.md states each
 // check and its tolerance.
 
 #include <algorithm>
@@ -28,6 +29,7 @@
 #include "htamp/core/angles.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/io/plan.hpp"
+#include "htamp/io/replay.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/floating_base.hpp"
@@ -122,8 +124,8 @@ class PlanChecker {
 
  private:
   // ---- state ---------------------------------------------------------------------------------
+  /// An object's 3-D pose and world entry; which table it is on is the replayed state's (state_).
   struct ObjectState {
-    std::string on;  ///< table; empty while held
     Isometry3 world_T_object = Isometry3::Identity();
     Vector3 size = Vector3::Zero();
     collision::ObjectId id{};
@@ -152,18 +154,34 @@ class PlanChecker {
   std::vector<Index> hand_frames_;       ///< frames the held object may touch
   std::vector<Index> column_q_;          ///< q index per joint_names entry (-1: unknown)
 
-  Pose2 robot_;
+  // The discrete state (where the robot stands, what is held, which table each object is on, the
+  // buttons and fields), advanced by the one replay of a plan (io::apply_action). The 3-D poses are
+  // the checker's own: an object in the hand is where forward kinematics puts the palm.
+  io::WorldState state_;
   std::map<std::string, ObjectState> objects_;
-  std::optional<std::string> held_;
   Isometry3 palm_T_held_ = Isometry3::Identity();
-  std::map<std::string, bool> fields_;
   std::map<std::string, collision::ObjectId> field_ids_;
-  std::map<std::string, io::ButtonState> buttons_;
   std::optional<Previous> previous_;
   bool moved_since_previous_ = false;
 
   void add(Check c, std::string where, std::string detail, double amount = 0) {
     r_.violations.push_back({c, action_, std::move(where), std::move(detail), amount});
+  }
+
+  /// The state after the action being checked, by the one replay (io::apply_action). What the
+  /// replay refuses (a pick while holding, a place of what is not held, a name the scenario does
+  /// not have) is an action_sequence violation, and nullopt: the state stays as it was.
+  std::optional<io::WorldState> replayed() {
+    io::WorldState out = state_;
+    try {
+      io::apply_action(s_, out, p_.actions[*action_], *action_);
+    } catch (const io::InputError& e) {
+      const std::string prefix = "actions[" + std::to_string(*action_) + "].";
+      const std::string& path = e.path();
+      add(Check::action_sequence, path.rfind(prefix, 0) == 0 ? path.substr(prefix.size()) : path, e.detail());
+      return std::nullopt;
+    }
+    return out;
   }
 
   // ---- plan header and robot -----------------------------------------------------------------
@@ -220,8 +238,7 @@ class PlanChecker {
       field_ids_[f.name] = world_.add_object("force field " + f.name, collision::Box{f.size}, box_on_floor(f.size, f.pose));
     for (const auto& ob : s_.objects) {
       ObjectState st;
-      st.on = ob.on;
-      st.size = ob.size;
+        st.size = ob.size;
       if (const io::TableSpec* t = s_.find_table(ob.on)) st.world_T_object = io::object_world_pose(*t, ob);
       st.id = world_.add_object("object " + ob.name, collision::Box{ob.size}, st.world_T_object);
       objects_[ob.name] = st;
@@ -229,15 +246,13 @@ class PlanChecker {
   }
 
   void init_state() {
-    robot_ = s_.robot.start;
-    for (const auto& f : s_.force_fields) fields_[f.name] = f.enabled;
-    for (const auto& b : s_.buttons) buttons_[b.name] = b.state;
+    state_ = io::initial_state(s_);
     // The robot starts walk-ready at its start pose: the posture its walking volume is derived
     // from and every walk is made in.
     VectorX q = o_.start_posture ? *o_.start_posture : humanoid_.walk_ready_q;
     HTAMP_CHECK(q.size() == model_.nq(), "validate_plan: start_posture has the wrong size");
-    kin::set_base_placement(q, robot_.to_isometry() * kin::base_placement(q));
-    previous_ = Previous{q, robot_, "the start (walk-ready)"};
+    kin::set_base_placement(q, state_.robot.to_isometry() * kin::base_placement(q));
+    previous_ = Previous{q, state_.robot, "the start (walk-ready)"};
   }
 
   /// Puts the world as the state has it. `extra_disabled`: an object left out (it is at the hand).
@@ -245,16 +260,16 @@ class PlanChecker {
                   const std::map<std::string, bool>* fields_after = nullptr) {
     for (auto& [name, o] : objects_) {
       world_.set_object_pose(o.id, o.world_T_object);
-      const bool out = (held_ && *held_ == name) || (extra_disabled && *extra_disabled == name);
+      const bool out = (state_.held && *state_.held == name) || (extra_disabled && *extra_disabled == name);
       world_.set_object_enabled(o.id, !out);
     }
     for (auto& [name, id] : field_ids_) {
-      bool on = fields_[name];
+      bool on = state_.force_fields.at(name);
       if (fields_either && fields_after) on = on || fields_after->at(name);
       world_.set_object_enabled(id, on);
     }
-    if (held_) {
-      const ObjectState& o = objects_.at(*held_);
+    if (state_.held) {
+      const ObjectState& o = objects_.at(*state_.held);
       world_.attach_object({collision::Box{shrunk(o.size)}, palm_, palm_T_held_, hand_frames_});
     } else {
       world_.detach_object();
@@ -353,9 +368,9 @@ class PlanChecker {
     if (world_.held_hits_world(frames)) {
       const collision::HeldObject& h = *world_.held_object();
       agg.add(Check::held_collision, k, 0,
-              "held \"" + *held_ + "\" hits " + hits_of(collision::place(h.shape, frames[static_cast<std::size_t>(palm_)] * h.frame_T_object)));
+              "held \"" + *state_.held + "\" hits " + hits_of(collision::place(h.shape, frames[static_cast<std::size_t>(palm_)] * h.frame_T_object)));
     }
-    if (world_.held_hits_robot(frames)) agg.add(Check::held_collision, k, 0, "held \"" + *held_ + "\" hits the robot's " + held_robot_contacts(frames));
+    if (world_.held_hits_robot(frames)) agg.add(Check::held_collision, k, 0, "held \"" + *state_.held + "\" hits the robot's " + held_robot_contacts(frames));
     if (contact.object) {
       const ObjectState& o = objects_.at(*contact.object);
       const collision::PlacedShape box = collision::place(collision::Box{shrunk(o.size)}, o.world_T_object);
@@ -439,9 +454,9 @@ class PlanChecker {
     for (std::size_t k = 0; k < t.size(); ++k) {
       const std::string where = name + "[" + std::to_string(k) + "]";
       VectorX q = configuration(t[k]);
-      check_gap(q, robot_, where);
-      check_configuration(q, robot_, k, contact, agg);
-      previous_ = Previous{q, robot_, where};
+      check_gap(q, state_.robot, where);
+      check_configuration(q, state_.robot, k, contact, agg);
+      previous_ = Previous{q, state_.robot, where};
       moved_since_previous_ = false;
       qs.push_back(std::move(q));
     }
@@ -455,39 +470,37 @@ class PlanChecker {
   }
 
   void check_stance(const Pose2& stance) {
-    const double dp = planar_distance(stance, robot_), da = yaw_distance(stance, robot_);
+    const double dp = planar_distance(stance, state_.robot), da = yaw_distance(stance, state_.robot);
     if (dp > o_.endpoint || da > o_.endpoint)
-      add(Check::stance, "stance", "stance " + pose_text(stance) + " is not where the robot stands " + pose_text(robot_) +
+      add(Check::stance, "stance", "stance " + pose_text(stance) + " is not where the robot stands " + pose_text(state_.robot) +
                                        " (" + fmt(dp) + " m, " + fmt(da) + " rad)", std::max(dp, da));
-    robot_ = stance;
+    state_.robot = stance;
   }
 
   // ---- actions -------------------------------------------------------------------------------
   void apply(const io::MoveAction& m) {
-    if (held_) add(Check::action_sequence, "type", "\"move\" while holding \"" + *held_ + "\" (that is a move_holding)");
+    if (state_.held) add(Check::action_sequence, "type", "\"move\" while holding \"" + *state_.held + "\" (that is a move_holding)");
     walk(m.from, m.to, m.route);
   }
-  void apply(const io::MoveHoldingAction& m) {
-    if (!held_ || *held_ != m.object)
-      add(Check::action_sequence, "object", "move_holding \"" + m.object + "\", which is not in the hand");
-    walk(m.from, m.to, m.route);
-  }
+  void apply(const io::MoveHoldingAction& m) { walk(m.from, m.to, m.route); }
 
   void walk(const Pose2& from, const Pose2& to, const std::vector<Pose2>& route) {
     auto ends = [&](const Pose2& a, const Pose2& b, const std::string& where, const std::string& what) {
       const double d = std::max(planar_distance(a, b), yaw_distance(a, b));
       if (d > o_.endpoint) add(Check::route_endpoints, where, what + " (" + pose_text(a) + " vs " + pose_text(b) + ")", d);
     };
-    ends(from, robot_, "from", "does not start where the robot stands");
+    ends(from, state_.robot, "from", "does not start where the robot stands");
     if (!route.empty()) {
       ends(route.front(), from, "route[0]", "route does not start at from");
       ends(route.back(), to, "route[" + std::to_string(route.size() - 1) + "]", "route does not end at to");
     }
     check_route(route);
     check_footsteps(from, to);
-    robot_ = to;
+    // A walk the replay refuses (holding another object) still ends where its route does.
+    if (auto out = replayed()) state_ = std::move(*out);
+    else state_.robot = to;
     moved_since_previous_ = true;
-    if (held_) objects_.at(*held_).world_T_object = held_pose_at(to);
+    if (state_.held) objects_.at(*state_.held).world_T_object = held_pose_at(to);
   }
 
   /// The held object's world pose when the robot stands at `stance` in the last checked posture.
@@ -509,9 +522,9 @@ class PlanChecker {
     // The carried object rides with the base in the posture the robot walks in (the last checked
     // configuration; the gap check makes the first one after the walk agree with it).
     std::optional<std::pair<collision::Box, Isometry3>> carried;
-    if (held_ && previous_) {
+    if (state_.held && previous_) {
       const Isometry3 base_T_obj = previous_->stance.to_isometry().inverse() * palm_at(previous_->q) * palm_T_held_;
-      carried = std::pair{collision::Box{objects_.at(*held_).size}, base_T_obj};
+      carried = std::pair{collision::Box{objects_.at(*state_.held).size}, base_T_obj};
     }
     Aggregate agg;
     std::size_t n = 0;
@@ -534,7 +547,7 @@ class PlanChecker {
       if (carried) {
         const Isometry3 Tc = b.to_isometry() * carried->second;
         if (world_.shape_hits_world(carried->first, Tc))
-          agg.add(Check::route_collision, seg, 0, "carried \"" + *held_ + "\" at " + pose_text(b) + " hits " + hits_of(collision::place(carried->first, Tc)));
+          agg.add(Check::route_collision, seg, 0, "carried \"" + *state_.held + "\" at " + pose_text(b) + " hits " + hits_of(collision::place(carried->first, Tc)));
       }
     };
     if (!route.empty()) check_pose(route.front(), 0);
@@ -582,7 +595,7 @@ class PlanChecker {
       for (const auto& b : s_.obstacles) if (io::overlaps(sole, io::footprint(b), 1e-9)) hit += " obstacle " + b.name;
       for (const auto& b : s_.tables) if (io::overlaps(sole, io::footprint(b), 1e-9)) hit += " table " + b.name;
       for (const auto& b : s_.force_fields)
-        if (fields_[b.name] && io::overlaps(sole, io::footprint(b), 1e-9)) hit += " force field " + b.name;
+        if (state_.force_fields.at(b.name) && io::overlaps(sole, io::footprint(b), 1e-9)) hit += " force field " + b.name;
       if (!hit.empty()) add(Check::footstep_collision, where, "sole rectangle at " + pose_text(f.pose) + " overlaps" + hit);
       feet[foot == Foot::left ? 0 : 1] = f.pose;
       last = foot;
@@ -613,15 +626,9 @@ class PlanChecker {
   void apply(const io::PickAction& a) {
     check_stance(a.stance);
     hand_matches(a.hand);
-    auto it = objects_.find(a.object);
-    if (it == objects_.end()) {
-      add(Check::action_sequence, "object", "no object \"" + a.object + "\" in the scenario");
-      return;
-    }
-    if (held_) {
-      add(Check::action_sequence, "object", "picks \"" + a.object + "\" while holding \"" + *held_ + "\"");
-      return;
-    }
+    std::optional<io::WorldState> out = replayed();
+    if (!out) return;
+    const auto it = objects_.find(a.object);
     // In: the object rests where it is; the hand may touch it, nothing else may.
     sync_world(&a.object);
     const Isometry3 hand = iso7(a.hand_pose);
@@ -639,9 +646,8 @@ class PlanChecker {
       add(Check::grasp_object, "grasp", "hand_pose * grasp is " + fmt(g.position) + " m / " + fmt(g.angle) + " rad from where \"" + a.object + "\" is",
           std::max(g.position, g.angle));
     // Out: held at the palm by the plan's grasp.
-    held_ = a.object;
+    state_ = std::move(*out);
     palm_T_held_ = grasp;
-    it->second.on.clear();
     sync_world();
     check_trajectory(a.depart, "depart", {});
     if (!previous_) return;
@@ -650,15 +656,9 @@ class PlanChecker {
 
   void apply(const io::PlaceAction& a) {
     check_stance(a.stance);
-    if (!held_ || *held_ != a.object) {
-      add(Check::action_sequence, "object", "places \"" + a.object + "\", which is not in the hand");
-      return;
-    }
+    std::optional<io::WorldState> out = replayed();
+    if (!out) return;
     const io::TableSpec* table = s_.find_table(a.table);
-    if (!table) {
-      add(Check::action_sequence, "table", "no table \"" + a.table + "\" in the scenario");
-      return;
-    }
     ObjectState& ob = objects_.at(a.object);
     sync_world();
     const std::vector<VectorX> in = check_trajectory(a.approach, "approach", {});
@@ -676,15 +676,14 @@ class PlanChecker {
       add(Check::place_pose, "object_pose", "centre height " + fmt(a.object_pose[2]) + " is " + fmt(dz) + " m from resting on table " + a.table, dz);
     const Pose2 planar{a.object_pose[0], a.object_pose[1], a.object_pose[3]};
     const io::Rect2 fp = io::footprint(ob.size, planar);
-    if (const double out = outside(io::table_top(*table), fp.corners()); out > 1e-9)
-      add(Check::place_support, "object_pose", "footprint overhangs table " + a.table + " by " + fmt(out) + " m", out);
+    if (const double over = outside(io::table_top(*table), fp.corners()); over > 1e-9)
+      add(Check::place_support, "object_pose", "footprint overhangs table " + a.table + " by " + fmt(over) + " m", over);
     for (const auto& [name, other] : objects_) {
-      if (name == a.object || other.on != a.table) continue;
+      if (name == a.object || state_.objects.at(name).on != a.table) continue;
       if (io::overlaps(fp, io::footprint(other.size, planar_of(other.world_T_object)), 1e-6))
         add(Check::place_overlap, "object_pose", "overlaps \"" + name + "\" on table " + a.table);
     }
-    held_.reset();
-    ob.on = a.table;
+    state_ = std::move(*out);
     ob.world_T_object = target;
     sync_world(&a.object);
     const collision::PlacedShape box = collision::place(collision::Box{shrunk(ob.size)}, target);
@@ -697,18 +696,14 @@ class PlanChecker {
   template <class Press>
   void press(const Press& a, io::ButtonState to) {
     check_stance(a.stance);
+    std::optional<io::WorldState> out = replayed();
+    if (!out) return;
     const io::ButtonSpec* b = s_.find_button(a.button);
-    if (!b) {
-      add(Check::action_sequence, "button", "no button \"" + a.button + "\" in the scenario");
-      return;
-    }
-    if (held_) add(Check::action_sequence, "button", "presses \"" + a.button + "\" holding \"" + *held_ + "\" (the hand must be empty)");
-    if (buttons_[a.button] == to)
+    if (state_.held) add(Check::action_sequence, "button", "presses \"" + a.button + "\" holding \"" + *state_.held + "\" (the hand must be empty)");
+    if (state_.buttons.at(a.button) == to)
       add(Check::action_sequence, "button", "\"" + a.button + "\" is already " + std::string(io::to_string(to)));
-    std::map<std::string, bool> after = fields_;
-    io::apply_wiring(s_, a.button, to, after);
     // The switch happens somewhere along the press: a field on before or after is on throughout.
-    sync_world(nullptr, true, &after);
+    sync_world(nullptr, true, &out->force_fields);
     const std::vector<VectorX> qs = check_trajectory(a.trajectory, "trajectory", {});
     if (qs.empty()) {
       add(Check::trajectory_empty, "trajectory", "a press needs its trajectory");
@@ -723,8 +718,7 @@ class PlanChecker {
         add(Check::press, "trajectory[" + std::to_string(at) + "]",
             "palm never reaches the press point of \"" + a.button + "\": closest " + fmt(best) + " m (limit " + fmt(o_.press_distance) + ")", best);
     }
-    buttons_[a.button] = to;
-    fields_ = after;
+    state_ = std::move(*out);
   }
   void apply(const io::PressDownAction& a) { press(a, io::ButtonState::Active); }
   void apply(const io::PressReleaseAction& a) { press(a, io::ButtonState::Inactive); }
@@ -737,11 +731,12 @@ class PlanChecker {
     const auto fs = [&](const std::string& where, const std::string& what, double amount = 0) {
       add(Check::final_state, where, what, amount);
     };
-    if (const double d = std::max(planar_distance(f.robot, robot_), yaw_distance(f.robot, robot_)); d > tol)
-      fs("final_state.robot", "robot ends at " + pose_text(robot_) + ", final_state says " + pose_text(f.robot), d);
+    if (const double d = std::max(planar_distance(f.robot, state_.robot), yaw_distance(f.robot, state_.robot)); d > tol)
+      fs("final_state.robot", "robot ends at " + pose_text(state_.robot) + ", final_state says " + pose_text(f.robot), d);
     for (const auto& [name, o] : objects_) {
       auto it = f.objects.find(name);
-      if (o.on.empty()) {
+      const std::string& on = state_.objects.at(name).on;
+      if (on.empty()) {
         if (it != f.objects.end()) fs("final_state.objects." + name, "\"" + name + "\" is still in the hand");
         continue;
       }
@@ -749,7 +744,7 @@ class PlanChecker {
         fs("final_state.objects", "\"" + name + "\" missing");
         continue;
       }
-      if (it->second.on != o.on) fs("final_state.objects." + name + ".on", "\"" + name + "\" is on " + o.on + ", not " + it->second.on);
+      if (it->second.on != on) fs("final_state.objects." + name + ".on", "\"" + name + "\" is on " + on + ", not " + it->second.on);
       const Pose2 pl = planar_of(o.world_T_object);
       const std::array<double, 4> want{pl.x, pl.y, o.world_T_object.translation().z(), pl.yaw};
       double d = 0;
@@ -759,43 +754,44 @@ class PlanChecker {
     }
     for (const auto& [name, _] : f.objects)
       if (!objects_.count(name)) fs("final_state.objects." + name, "no object \"" + name + "\" in the scenario");
-    for (const auto& [name, on] : fields_) {
+    for (const auto& [name, on] : state_.force_fields) {
       auto it = f.force_fields.find(name);
       if (it == f.force_fields.end()) fs("final_state.force_fields", "\"" + name + "\" missing");
       else if (it->second != on) fs("final_state.force_fields." + name, std::string("\"") + name + "\" ends " + (on ? "enabled" : "disabled"));
     }
     for (const auto& [name, _] : f.force_fields)
-      if (!fields_.count(name)) fs("final_state.force_fields." + name, "no force field \"" + name + "\" in the scenario");
-    for (const auto& [name, st] : buttons_) {
+      if (!state_.force_fields.count(name)) fs("final_state.force_fields." + name, "no force field \"" + name + "\" in the scenario");
+    for (const auto& [name, st] : state_.buttons) {
       auto it = f.buttons.find(name);
       if (it == f.buttons.end()) fs("final_state.buttons", "\"" + name + "\" missing");
       else if (it->second != st) fs("final_state.buttons." + name, "\"" + name + "\" ends " + std::string(io::to_string(st)));
     }
     for (const auto& [name, _] : f.buttons)
-      if (!buttons_.count(name)) fs("final_state.buttons." + name, "no button \"" + name + "\" in the scenario");
+      if (!state_.buttons.count(name)) fs("final_state.buttons." + name, "no button \"" + name + "\" in the scenario");
   }
 
   void check_goal() {
     if (!p_.solved) return;
     const io::Goal& g = s_.goal;
     for (const auto& [name, table] : g.objects) {
-      auto it = objects_.find(name);
-      if (it == objects_.end()) add(Check::goal, "goal.objects." + name, "no object \"" + name + "\"");
+      auto it = state_.objects.find(name);
+      if (it == state_.objects.end()) add(Check::goal, "goal.objects." + name, "no object \"" + name + "\"");
       else if (it->second.on != table)
         add(Check::goal, "goal.objects." + name, "\"" + name + "\" ends " + (it->second.on.empty() ? "in the hand" : "on " + it->second.on) + ", not on " + table);
     }
     if (g.robot_at_start) {
-      const double dp = planar_distance(robot_, s_.robot.start), da = yaw_distance(robot_, s_.robot.start);
+      const double dp = planar_distance(state_.robot, s_.robot.start), da = yaw_distance(state_.robot, s_.robot.start);
       if (dp > o_.start_position || da > o_.start_angle)
         add(Check::goal, "goal.robot_at_start", "robot ends " + fmt(dp) + " m / " + fmt(da) + " rad from its start", std::max(dp, da));
     }
     for (const auto& [name, on] : g.force_fields)
-      if (fields_.count(name) && fields_[name] != on)
-        add(Check::goal, "goal.force_fields." + name, std::string("\"") + name + "\" ends " + (fields_[name] ? "enabled" : "disabled"));
+      if (const auto it = state_.force_fields.find(name); it != state_.force_fields.end() && it->second != on)
+        add(Check::goal, "goal.force_fields." + name, std::string("\"") + name + "\" ends " + (it->second ? "enabled" : "disabled"));
     for (const auto& [name, st] : g.buttons)
-      if (buttons_.count(name) && buttons_[name] != st)
-        add(Check::goal, "goal.buttons." + name, "\"" + name + "\" ends " + std::string(io::to_string(buttons_[name])));
+      if (const auto it = state_.buttons.find(name); it != state_.buttons.end() && it->second != st)
+        add(Check::goal, "goal.buttons." + name, "\"" + name + "\" ends " + std::string(io::to_string(it->second)));
   }
+
 };
 
 }  // namespace detail_validate

@@ -1,8 +1,9 @@
 #pragma once
 // The world states along a plan, derived from the scenario's start and the plan's actions:
 // objects change at pick / place, buttons and (through the wiring) force fields at presses.
-// The one replay of a plan's world state: the pictures (svg.hpp, replay_html.hpp) draw it and the
-// planner writes its final_state from it (final_state_of).
+// The one replay of a plan's world state: the pictures (svg.hpp, replay_html.hpp) draw it, the
+// planner writes its final_state from it (final_state_of), and the validator advances its discrete
+// state with apply_action (humanoid/validate.hpp).
 
 #include <map>
 #include <optional>
