@@ -1,5 +1,6 @@
 # Plans a scenario with htamp-plan (fixed seed) and re-checks the plan with htamp-validate: the
-# planner must solve it and the independent validator must find no violation.
+# planner must solve it, the independent validator must find no violation, and no walking action
+# may follow another (the planner joins consecutive walks into one).
 # Invoked by ctest with -DPLAN=... -DVALIDATE=... -DSCENARIO=... -DOUT=... [-DSTRATEGY=star] [-DSEED=1].
 if(NOT STRATEGY)
   set(STRATEGY star)
@@ -23,3 +24,14 @@ message(STATUS "${out}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "htamp-validate ${name}: exit status ${rc}\n${out}${err}")
 endif()
+file(READ ${plan} text)
+string(JSON n LENGTH "${text}" actions)
+set(previous "")
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+  string(JSON type GET "${text}" actions ${i} type)
+  if(type MATCHES "^move" AND previous MATCHES "^move")
+    message(FATAL_ERROR "${name}: action ${i} (${type}) follows a ${previous}: consecutive walks were not joined")
+  endif()
+  set(previous ${type})
+endforeach()

@@ -126,6 +126,37 @@ TEMPLATE_TEST_CASE("routes clear the world with the walking volume at every pose
   }
 }
 
+// Two walks one after the other, joined and shortened as one (the planner's consecutive walks): the
+// joined route is shorter than the two together, keeps its ends and clears the world; a route that
+// does not pass the check is refused and left as it was.
+TEMPLATE_TEST_CASE("routes walked one after the other are shortened as one", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  furnish(b);
+  const WalkingVolume& v = drchubo_volume();
+  RoutePlanner<TestType> planner(b, v, room);
+  Rng rng(11);
+  const Pose2 from{1.0, 2.5, 0.0}, mid{4.0, 4.4, 0.0}, to{7.0, 2.0, 1.5};
+  std::vector<Pose2> first, second;
+  REQUIRE(planner.plan(from, mid, StopCondition::after_iterations(20000), rng, first).solved());
+  REQUIRE(planner.plan(mid, to, StopCondition::after_iterations(20000), rng, second).solved());
+  std::vector<Pose2> joined = first;
+  joined.insert(joined.end(), second.begin() + 1, second.end());
+  const plan::SE2Space space(room.x_min, room.x_max, room.y_min, room.y_max, 0.5);
+  const double before = plan::path_length(space, joined);
+  std::vector<Pose2> route = joined;
+  const RouteResult r = planner.shorten(route, rng);
+  REQUIRE(r.solved());
+  CHECK(route.front() == from);
+  CHECK(route.back() == to);
+  CHECK(plan::path_length(space, route) < before - 0.05);  // the detour through mid is cut
+  require_route_clear(b, v, room, route);
+
+  std::vector<Pose2> through_crate{from, to};
+  CHECK(planner.shorten(through_crate, rng).status == Status::InvalidStart);
+  CHECK(through_crate == std::vector<Pose2>{from, to});
+}
+
 TEMPLATE_TEST_CASE("a passage narrower than the volume's width is passed sideways", "[walking][route]",
                    backends::PrimitiveBackend, backends::FclBackend) {
   TestType b;

@@ -467,6 +467,24 @@ class HumanoidGeometry {
     return path;
   }
 
+  /// Two routes walked one after the other (`second` starts where `first` ends) as one route:
+  /// joined, then shortened as one path in the world as it is (`fields_on`, the held object's
+  /// volume when holding). The joined route as it is when it does not pass the route planner's
+  /// check in that world (a piece may have been checked without the fields it keeps clear of).
+  std::vector<Pose2> join_routes(const std::vector<Pose2>& first, const std::vector<Pose2>& second, bool holding,
+                                 std::size_t grasp, const std::vector<bool>& fields_on, Rng& rng) {
+    std::vector<Pose2> joined = first;
+    joined.insert(joined.end(), second.begin() + (second.empty() ? 0 : 1), second.end());
+    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], fields_on[m]);
+    auto& planner = holding ? *field_holding_routes_ : *field_routes_;
+    if (holding) planner.set_volume(holding_volume(grasp));
+    planner.shorten(joined, rng);
+    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], true);
+    field_routes_->clear_roadmap();
+    field_holding_routes_->clear_roadmap();
+    return joined;
+  }
+
   // --- lazy tests (humanoid/lazy_tests.hpp) -----------------------------------------------
   bool may_touch(const Manipulation& m, std::size_t object) const { return humanoid::may_touch(sc_, m, object); }
   bool object_clear_of(const Manipulation& m, const ObjectPose& p) {

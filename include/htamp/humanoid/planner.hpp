@@ -88,11 +88,19 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     for (std::size_t m = 0; m < geo.field_count(); ++m) on[m] = result.states[i][domain.f(m)]->id == 1;
     return on;
   };
-  std::vector<std::vector<Pose2>> routes;  // per action, for footsteps
+  std::vector<std::vector<Pose2>> routes;  // per plan action, for footsteps
+  std::vector<std::size_t> first_step;     // per plan action: its first step of the search's plan
+  const auto is_walk = [](task::TemplateId t) { return t == move_template || t == move_holding_template; };
   for (std::size_t i = 0; i < result.plan.size(); ++i) {
     const auto& spec = result.plan[i];
     const std::vector<bool> fields_on = fields_on_before(i);
     const auto& a = spec.args;
+    // A walk that follows a walk continues it: the robot does not stop between two routes, and
+    // the plan has one walking action where the search took two (the same held object; no press
+    // between them, so the same fields are on).
+    const bool continues = i > 0 && is_walk(spec.template_id) && spec.template_id == result.plan[i - 1].template_id &&
+                           (spec.template_id == move_template || a[3] == result.plan[i - 1].args[3]);
+    if (!continues) first_step.push_back(i);
     switch (spec.template_id) {
       case move_template:
       case move_holding_template: {
@@ -104,7 +112,20 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
           if (!planned) return fail("infeasible: deferred route of action " + std::to_string(i) + " has no path");
           waypoints = std::move(*planned);
         }
-        const Pose2 from = rec.stances[route.from].base, to = rec.stances[route.to].base;
+        const Pose2 to = rec.stances[route.to].base;
+        if (continues) {
+          routes.back() = geo.join_routes(routes.back(), waypoints, holding, route.grasp, fields_on, rng);
+          std::visit(
+              [&](auto& w) {
+                if constexpr (requires { w.route; }) {
+                  w.to = to;
+                  w.route = routes.back();
+                }
+              },
+              plan.actions.back());
+          break;
+        }
+        const Pose2 from = rec.stances[route.from].base;
         if (holding)
           plan.actions.push_back(io::MoveHoldingAction{geo.object_name(rec.grasps[route.grasp].object), from, to, waypoints});
         else
@@ -165,7 +186,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   const Clock::time_point tf = Clock::now();
   for (std::size_t i = 0; i < routes.size(); ++i) {
     if (routes[i].size() < 2) continue;
-    const std::vector<bool> fields_on = fields_on_before(i);
+    const std::vector<bool> fields_on = fields_on_before(first_step[i]);
     const auto steps = walking::plan_footsteps(routes[i], geo.footstep_params(),
                                                [&](walking::Foot foot, const Pose2& sole) {
                                                  return geo.footprint_clear(foot, sole, fields_on);

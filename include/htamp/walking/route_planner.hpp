@@ -252,6 +252,25 @@ class RoutePlanner {
     return done(st.status);
   }
 
+  /// Shortens a route that passes the edge check in this planner's world and volume, as plan()
+  /// shortens its own (waypoint reduction, shortcuts, reduction, re-check): e.g. routes walked one
+  /// after the other, joined. InvalidStart, and `route` as it was, when it does not pass the check.
+  RouteResult shorten(std::vector<Pose2>& route, Rng& rng) {
+    Impl& m = *impl_;
+    const auto t0 = Clock::now();
+    const std::size_t checks0 = m.validator.checks();
+    RouteResult st;
+    st.status = check_route(route) ? Status::Solved : Status::InvalidStart;
+    if (st.solved()) {
+      m.path.assign(route.begin(), route.end());
+      finish(st, rng, StopCondition{});
+      if (st.solved()) route.assign(m.path.begin(), m.path.end());
+    }
+    st.state_checks = m.validator.checks() - checks0;
+    st.seconds = seconds_since(t0);
+    return st;
+  }
+
  private:
   // Reduction, shortcuts, reduction, then the re-check of the final route.
   void finish(RouteResult& st, Rng& rng, const StopCondition& stop) {
