@@ -157,6 +157,35 @@ TEMPLATE_TEST_CASE("routes walked one after the other are shortened as one", "[w
   CHECK(through_crate == std::vector<Pose2>{from, to});
 }
 
+// Walking as a humanoid walks: a route planned sideways in the open is walked facing along it (far
+// fewer steps at the DRC-HUBO's limits: 0.15 m forward, 0.025 m sideways per step), its ends kept
+// and every pose clear; without step limits nothing changes.
+TEMPLATE_TEST_CASE("a route walked sideways in the open is walked facing along it", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  furnish(b);
+  const WalkingVolume& v = drchubo_volume();
+  RouteParams rp;
+  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  RoutePlanner<TestType> planner(b, v, room, rp);
+  const Pose2 from{0.8, 2.5, pi / 2}, to{3.0, 2.5, pi / 2};  // 2.2 m to the robot's right: 88 sidesteps
+  std::vector<Pose2> route{from, to};
+  REQUIRE(planner.check_route(route));
+  const double saved = planner.walk_forward(route);
+  CHECK(saved > 50);  // turn (8), walk (15), turn back (8), against 88
+  CHECK(route.front() == from);
+  CHECK(route.back() == to);
+  CHECK(route.size() > 2);
+  require_route_clear(b, v, room, route);
+  const auto steps = plan_footsteps(route, drchubo::footstep_params(), [](Foot, const Pose2&) { return true; });
+  REQUIRE(steps.ok());
+  CHECK(steps.steps.size() < 45);
+
+  std::vector<Pose2> as_planned{from, to};
+  CHECK(RoutePlanner<TestType>(b, v, room).walk_forward(as_planned) == 0);
+  CHECK(as_planned == std::vector<Pose2>{from, to});
+}
+
 TEMPLATE_TEST_CASE("a passage narrower than the volume's width is passed sideways", "[walking][route]",
                    backends::PrimitiveBackend, backends::FclBackend) {
   TestType b;
@@ -187,6 +216,23 @@ TEMPLATE_TEST_CASE("a passage narrower than the volume's width is passed sideway
       CHECK(std::abs(std::sin(p.yaw)) > 0.97);
     }
   CHECK(in_gap > 0);
+
+  SECTION("walked forward where it can be, the passage is still passed sideways") {
+    RouteParams rp;
+    rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+    RoutePlanner<TestType> walker(b, v, small, rp);
+    walker.walk_forward(route);
+    require_route_clear(b, v, small, route);
+    CHECK(route.front() == from);
+    CHECK(route.back() == to);
+    int sideways = 0;
+    for (const Pose2& p : plan::densify(space, route, 0.005))
+      if (std::abs(p.x - 3.0) < 0.01) {
+        ++sideways;
+        CHECK(std::abs(std::sin(p.yaw)) > 0.97);
+      }
+    CHECK(sideways > 0);
+  }
 
   SECTION("the same passage is refused to a volume deeper than the gap") {
     RoutePlanner<TestType> fat(b, slab_volume(0.75, 0.9), small);

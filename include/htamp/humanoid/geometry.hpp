@@ -91,10 +91,16 @@ class HumanoidGeometry {
       volume_.body.base_T_shape.translation()[i] = 0;
     }
     const walking::RoomBounds room{sc_.room.min.x(), sc_.room.max.x(), sc_.room.min.y(), sc_.room.max.y()};
-    free_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room);
-    field_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.with_fields, volume_, room);
-    holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room);
-    field_holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.with_fields, volume_, room);
+    // Routes walked as the robot walks: facing along them where that takes fewer of its steps.
+    walking::RouteParams rp;
+    rp.forward_step = footsteps_.max_forward;
+    rp.backward_step = footsteps_.max_backward;
+    rp.lateral_step = footsteps_.max_lateral;
+    rp.turn_step = footsteps_.max_turn;
+    free_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room, rp);
+    field_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.with_fields, volume_, room, rp);
+    holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room, rp);
+    field_holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.with_fields, volume_, room, rp);
     standing_ = std::make_unique<walking::StandingPlanner<typename R::LegIk, Backend>>(
         robot_->model, walking::standing_legs(robot), world_.statics, params_.standing);
     build_records();
@@ -483,6 +489,21 @@ class HumanoidGeometry {
     field_routes_->clear_roadmap();
     field_holding_routes_->clear_roadmap();
     return joined;
+  }
+
+  /// A route of the final plan walked as the robot walks (RoutePlanner::walk_forward) in the world
+  /// as it is then (`fields_on`, the held object's volume when holding): facing along its segments
+  /// where that takes fewer steps. The route as it is where nothing is saved.
+  std::vector<Pose2> walk_forward(std::vector<Pose2> route, bool holding, std::size_t grasp,
+                                  const std::vector<bool>& fields_on) {
+    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], fields_on[m]);
+    auto& planner = holding ? *field_holding_routes_ : *field_routes_;
+    if (holding) planner.set_volume(holding_volume(grasp));
+    planner.walk_forward(route);
+    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], true);
+    field_routes_->clear_roadmap();
+    field_holding_routes_->clear_roadmap();
+    return route;
   }
 
   // --- lazy tests (humanoid/lazy_tests.hpp) -----------------------------------------------

@@ -180,6 +180,19 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
         return fail("internal: unknown action template");
     }
   }
+  // Each walk of the final plan walked facing where it goes, where that takes fewer steps.
+  for (std::size_t k = 0; k < plan.actions.size(); ++k) {
+    const auto& spec = result.plan[first_step[k]];
+    if (!is_walk(spec.template_id)) continue;
+    const bool holding = spec.template_id == move_holding_template;
+    const Route& route = rec.routes[spec.args[holding ? 4 : 2].id];
+    routes[k] = geo.walk_forward(std::move(routes[k]), holding, route.grasp, fields_on_before(first_step[k]));
+    std::visit(
+        [&](auto& w) {
+          if constexpr (requires { w.route; }) w.route = routes[k];
+        },
+        plan.actions[k]);
+  }
   plan.stats.planning_time_s = seconds_since(t0);
 
   // Footsteps: the paper's post-processing, for the final plan's routes only.

@@ -12,8 +12,10 @@
 // the checked ones, clears the world with the nominal volume.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "htamp/collision/concepts.hpp"
+#include "htamp/core/angles.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/random.hpp"
 #include "htamp/core/status.hpp"
@@ -48,6 +51,9 @@ struct RouteParams {
   /// Grow the checked volume by the motion bound delta (header comment); false: check the nominal
   /// volume at the sampled poses only.
   bool cover_edges = true;
+  /// The robot's step limits (its FootstepParams' max_forward, max_backward, max_lateral and
+  /// max_turn: stance-centre advance per step), for walk_forward; 0: unknown.
+  double forward_step = 0, backward_step = 0, lateral_step = 0, turn_step = 0;
 };
 
 struct RouteResult {
@@ -149,6 +155,7 @@ class RoutePlanner {
     std::optional<Star> star;
     std::vector<Pose2> path;
     std::vector<double> cum;
+    std::vector<Pose2> walked;  // walk_forward's scratch
 
     Impl(const B& backend, const WalkingVolume& volume, const RoomBounds& room, const RouteParams& p)
         : space(room.x_min, room.x_max, room.y_min, room.y_max, p.yaw_weight),
@@ -252,6 +259,82 @@ class RoutePlanner {
     return done(st.status);
   }
 
+  /// Rewrites a route that passes the edge check so that the robot walks it as a humanoid walks:
+  /// each segment facing along it or straight away from it (turn, walk, turn back to the route's
+  /// heading) where that takes fewer steps than the segment as planned (centre increments within
+  /// the step limits, as walking/footsteps.hpp takes them) and every new edge passes the check.
+  /// Where the volume cannot turn at a segment's end (a stance at a table), the turn is made a
+  /// little along the segment (5, 10, 20, ... cm) or after stepping back from that end along its
+  /// own heading (15, 30, 45 cm), whichever the check allows and costs fewer steps; consecutive
+  /// turns on one spot become one. So the robot sidesteps only where a passage is narrower than it
+  /// is wide or where the segment is a step or two. Returns the steps saved; 0 and `route` as it
+  /// was without step limits (RouteParams) or when the route does not pass the check.
+  double walk_forward(std::vector<Pose2>& route) {
+    Impl& m = *impl_;
+    const RouteParams& p = params_;
+    if (!(p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0) || route.size() < 2 ||
+        !check_route(route))
+      return 0;
+    // Shortest walk in steps over the route's waypoints (dynamic programming): from waypoint i to
+    // waypoint j either as planned (j = i + 1) or facing along the straight line i -> j, for j up
+    // to i + max_skip (a run of short sidesteps along a table becomes one walk).
+    constexpr std::size_t max_skip = 4;
+    const std::size_t n = route.size();
+    std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> from(n, 0);
+    std::vector<std::array<Pose2, 4>> via(n);  // per waypoint j: the facing walk that reaches it, if taken
+    std::vector<char> facing(n, 0);
+    cost[0] = 0;
+    double before = 0;
+    for (std::size_t j = 1; j < n; ++j) {
+      const double planned = steps(route[j - 1], route[j]);
+      before += planned;
+      cost[j] = cost[j - 1] + planned;
+      from[j] = j - 1;
+      for (std::size_t i = j - 1; i + max_skip >= j; --i) {
+        std::array<Pose2, 4> w{};
+        const double c = facing_walk(route[i], route[j], j > i + 1, cost[j] - cost[i], w);
+        if (cost[i] + c < cost[j]) {
+          cost[j] = cost[i] + c;
+          from[j] = i;
+          via[j] = w;
+          facing[j] = 1;
+        }
+        if (i == 0) break;
+      }
+    }
+    const double after = cost[n - 1];
+    std::vector<std::size_t> chain;
+    for (std::size_t j = n - 1; j > 0; j = from[j]) chain.push_back(j);
+    std::vector<Pose2>& out = m.walked;
+    out.assign(1, route.front());
+    const auto push = [&](const Pose2& q) {
+      if (steps(out.back(), q) > 0) out.push_back(q);
+    };
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      if (facing[*it])
+        for (const Pose2& q : via[*it]) push(q);
+      push(route[*it]);
+    }
+    // Consecutive poses on one spot (a turn back and the next walk's turn): one turn, where it is
+    // no more steps and the volume can make it.
+    std::size_t w = 0;
+    for (std::size_t r = 0; r < out.size();) {
+      std::size_t e = r;
+      double apart = 0;
+      while (e + 1 < out.size() && std::hypot(out[e + 1].x - out[r].x, out[e + 1].y - out[r].y) < 1e-9)
+        apart += steps(out[e], out[e + 1]), ++e;
+      out[w++] = out[r];
+      const bool one_turn = e >= r + 2 && steps(out[r], out[e]) <= apart && m.validator.check_motion(out[r], out[e]);
+      for (std::size_t k = one_turn ? e : r + 1; k <= e; ++k) out[w++] = out[k];
+      r = e + 1;
+    }
+    out.resize(w);
+    if (!(after < before) || !check_route(out)) return 0;
+    route.assign(out.begin(), out.end());
+    return before - after;
+  }
+
   /// Shortens a route that passes the edge check in this planner's world and volume, as plan()
   /// shortens its own (waypoint reduction, shortcuts, reduction, re-check): e.g. routes walked one
   /// after the other, joined. InvalidStart, and `route` as it was, when it does not pass the check.
@@ -272,6 +355,77 @@ class RoutePlanner {
   }
 
  private:
+  /// The cheapest walk from a to b facing along the straight line between them (or straight away
+  /// from it): turn where the volume can near a, walk, turn back near b (turn_points); fewer steps
+  /// than `bound` or infinity. `check_line`: the straight line a -> b is not a planned segment, so
+  /// its pieces before the first turn and after the last are checked too. `via` gets the four
+  /// poses between a and b.
+  double facing_walk(const Pose2& a, const Pose2& b, bool check_line, double bound, std::array<Pose2, 4>& via) {
+    Impl& m = *impl_;
+    double best = std::numeric_limits<double>::infinity();
+    if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6) return best;
+    const double along = std::atan2(b.y - a.y, b.x - a.x);
+    const std::array<std::optional<Pose2>, 2> starts = turn_points(a, b, along), ends = turn_points(b, a, along);
+    for (const auto& s : starts)
+      for (const auto& e : ends) {
+        if (!s || !e || std::hypot(e->x - s->x, e->y - s->y) < 1e-6) continue;
+        const double dir = std::atan2(e->y - s->y, e->x - s->x);
+        for (const double heading : {dir, wrap_angle(dir + pi)}) {
+          const Pose2 turned{s->x, s->y, heading}, walked{e->x, e->y, heading};
+          const double c = steps(a, *s) + steps(*s, turned) + steps(turned, walked) + steps(walked, *e) + steps(*e, b);
+          if (!(c < std::min(best, bound))) continue;
+          if (check_line && !(m.validator.check_motion(a, *s) && m.validator.check_motion(*e, b))) continue;
+          if (!m.validator.check_motion(*s, turned) || !m.validator.check_motion(turned, walked) ||
+              !m.validator.check_motion(walked, *e))
+            continue;
+          best = c;
+          via = {*s, turned, walked, *e};
+        }
+      }
+    return best;
+  }
+
+  /// Where a segment from `end` toward `other` may turn to `heading` and back near `end`: the first
+  /// point along it (0, 5, 10, 20, ... cm, up to half of it) where the volume turns, and the first
+  /// point stepped straight back from `end` along its own heading (15, 30, 45 cm) where it turns
+  /// and that `end` is reached from in a straight line. Either may be missing.
+  std::array<std::optional<Pose2>, 2> turn_points(const Pose2& end, const Pose2& other, double heading) {
+    Impl& m = *impl_;
+    std::array<std::optional<Pose2>, 2> found;
+    const double d = std::hypot(other.x - end.x, other.y - end.y);
+    const auto turns = [&](const Pose2& q) {
+      return m.validator.check_motion(q, Pose2{q.x, q.y, heading}) || m.validator.check_motion(q, Pose2{q.x, q.y, wrap_angle(heading + pi)});
+    };
+    for (int k = 0; !found[0]; ++k) {
+      const double off = k == 0 ? 0.0 : k == 1 ? 0.05 : 0.1 * (k - 1);
+      if (off > d / 2) break;
+      const double t = off / d;
+      const Pose2 q{end.x + t * (other.x - end.x), end.y + t * (other.y - end.y),
+                    wrap_angle(end.yaw + t * angle_difference(end.yaw, other.yaw))};
+      if (turns(q)) found[0] = q;
+    }
+    for (const double back : {0.15, 0.30, 0.45}) {
+      const Pose2 q = end * Pose2{-back, 0.0, 0.0};
+      if (m.validator.check_motion(end, q) && m.validator.check_motion(q, end) && turns(q)) {
+        found[1] = q;
+        break;
+      }
+    }
+    return found;
+  }
+
+  /// Centre increments the footstep planner takes from a to b (walking/footsteps.hpp): the largest
+  /// of forward (or backward), sideways and turning distance over its limit, at least one; none
+  /// between equal poses.
+  double steps(const Pose2& a, const Pose2& b) const {
+    const Pose2 rel = a.inverse() * b;
+    const double turn = std::abs(angle_difference(a.yaw, b.yaw));
+    if (std::hypot(rel.x, rel.y) < 1e-9 && turn < 1e-9) return 0;
+    const double n = std::max({std::abs(rel.x) / (rel.x >= 0 ? params_.forward_step : params_.backward_step),
+                               std::abs(rel.y) / params_.lateral_step, turn / params_.turn_step});
+    return std::max(1.0, std::ceil(n - 1e-9));
+  }
+
   // Reduction, shortcuts, reduction, then the re-check of the final route.
   void finish(RouteResult& st, Rng& rng, const StopCondition& stop) {
     Impl& m = *impl_;
