@@ -41,7 +41,17 @@ struct Cell {
   std::string robot, scenario, strategy;
   int trials = 0, solved = 0;
   std::vector<double> seconds, length, footsteps_ms;
+  std::vector<double> footsteps, steps_per_m, execution_s;  // plan quality
 };
+
+/// Planar length of a plan's routes (m).
+double route_metres(const io::Plan& p) {
+  double m = 0;
+  for (const io::Action& a : p.actions)
+    if (const std::vector<Pose2>* r = io::route_of(a))
+      for (std::size_t i = 1; i < r->size(); ++i) m += std::hypot((*r)[i].x - (*r)[i - 1].x, (*r)[i].y - (*r)[i - 1].y);
+  return m;
+}
 
 struct Settings {
   int trials = 20;
@@ -83,6 +93,9 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         cell.seconds.push_back(out.plan.stats.planning_time_s);
         cell.length.push_back(static_cast<double>(out.plan.stats.plan_length));
         cell.footsteps_ms.push_back(1000.0 * out.plan.stats.footstep_time_s);
+        cell.footsteps.push_back(static_cast<double>(out.plan.footsteps.size()));
+        if (const double m = route_metres(out.plan); m > 0) cell.steps_per_m.push_back(static_cast<double>(out.plan.footsteps.size()) / m);
+        cell.execution_s.push_back(out.plan.stats.execution_time_s.value_or(0));
       }
       const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy;
       bench::figure((key + "_success").c_str(), 100.0 * cell.solved / cell.trials);
@@ -90,6 +103,9 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       bench::figure((key + "_mad_s").c_str(), bench::mad(cell.seconds));
       bench::figure((key + "_plan_length").c_str(), bench::median(cell.length));
       bench::figure((key + "_footsteps_ms").c_str(), bench::median(cell.footsteps_ms));
+      bench::figure((key + "_footsteps").c_str(), bench::median(cell.footsteps));
+      bench::figure((key + "_footsteps_per_m").c_str(), bench::median(cell.steps_per_m));
+      bench::figure((key + "_execution_s").c_str(), bench::median(cell.execution_s));
       std::fflush(stdout);
       cells.push_back(std::move(cell));
     }
@@ -132,17 +148,22 @@ int main(int argc, char** argv) {
     if (!ok) return 1;
   }
   // The table, laid out like the paper's Fig. 10 (time limit per run: --time-limit).
-  std::printf("\n%-8s %-8s %-9s %8s %18s %12s %14s\n", "robot", "scenario", "strategy", "success", "time median (MAD)",
-              "plan length", "footsteps ms");
+  // Plan quality beside it (medians of the solved runs): footsteps, footsteps per metre of route,
+  // and the execution-time estimate (stats.execution_time_s).
+  std::printf("\n%-8s %-8s %-9s %8s %18s %12s %14s %10s %8s %11s\n", "robot", "scenario", "strategy", "success",
+              "time median (MAD)", "plan length", "footsteps ms", "footsteps", "per m", "execution");
   for (const Cell& c : cells) {
-    char time[64] = "-", length[32] = "-", steps[32] = "-";
+    char time[64] = "-", length[32] = "-", steps[32] = "-", nsteps[32] = "-", per_m[32] = "-", exec[32] = "-";
     if (c.solved > 0) {
       std::snprintf(time, sizeof time, "%.2f (%.2f) s", bench::median(c.seconds), bench::mad(c.seconds));
       std::snprintf(length, sizeof length, "%.0f", bench::median(c.length));
       std::snprintf(steps, sizeof steps, "%.1f", bench::median(c.footsteps_ms));
+      std::snprintf(nsteps, sizeof nsteps, "%.0f", bench::median(c.footsteps));
+      if (!c.steps_per_m.empty()) std::snprintf(per_m, sizeof per_m, "%.1f", bench::median(c.steps_per_m));
+      std::snprintf(exec, sizeof exec, "%.0f s", bench::median(c.execution_s));
     }
-    std::printf("%-8s %-8s %-9s %7.0f%% %18s %12s %14s\n", c.robot.c_str(), c.scenario.c_str(), c.strategy.c_str(),
-                100.0 * c.solved / c.trials, time, length, steps);
+    std::printf("%-8s %-8s %-9s %7.0f%% %18s %12s %14s %10s %8s %11s\n", c.robot.c_str(), c.scenario.c_str(),
+                c.strategy.c_str(), 100.0 * c.solved / c.trials, time, length, steps, nsteps, per_m, exec);
   }
   return 0;
 }

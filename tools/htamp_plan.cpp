@@ -204,6 +204,9 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
               plan.stats.planning_time_s, plan.stats.footstep_time_s,
               static_cast<unsigned long long>(plan.stats.plan_length),
               static_cast<unsigned long long>(plan.stats.expansions), plan.footsteps.size());
+  if (plan.stats.execution_time_s)
+    std::printf("  execution %.1f s: walking %.1f s, standing %.1f s\n", *plan.stats.execution_time_s,
+                plan.stats.walking_time_s.value_or(0), plan.stats.standing_time_s.value_or(0));
   for (const auto& [kind, n] : plan.stats.samples) std::printf("  samples %-14s %llu\n", kind.c_str(), static_cast<unsigned long long>(n));
   const auto& c = outcome.counters;
   std::printf("  grasp IK %llu calls, %llu failed; approach failures %llu; standing failures %llu; routes %llu, %llu failed\n",

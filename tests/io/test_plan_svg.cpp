@@ -44,7 +44,7 @@ Plan puzzle_plan() {
   p.solved = true;
   p.strategy = "star";
   p.seed = 7;
-  p.stats = {0.81, 0.02, 9, 130, {{"move", 210}, {"pick", 40}, {"place", 35}}};
+  p.stats = {0.81, 0.02, 9, 130, {{"move", 210}, {"pick", 40}, {"place", 35}}, std::nullopt, std::nullopt, std::nullopt};
   p.walking_geometry.box = std::array<double, 2>{0.6, 0.8};
   p.joint_names = {"LHY", "LHR"};
   const Pose2 start{0, 0, 0}, at_button{0, -0.45, -h}, at_far{2.3, 0.15, 0}, at_middle{0, 0.95, h};

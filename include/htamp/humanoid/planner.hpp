@@ -12,6 +12,7 @@
 #include "htamp/core/random.hpp"
 #include "htamp/core/stop.hpp"
 #include "htamp/humanoid/domain.hpp"
+#include "htamp/humanoid/execution_time.hpp"
 #include "htamp/humanoid/geometry.hpp"
 #include "htamp/humanoid/options.hpp"
 #include "htamp/io/plan.hpp"
@@ -223,6 +224,10 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
 
   plan.solved = true;
   plan.stats.plan_length = plan.actions.size();
+  const ExecutionTime et = execution_time(plan, robot.model, geo.footstep_params().step_duration);
+  plan.stats.execution_time_s = et.total();
+  plan.stats.walking_time_s = et.walking_s;
+  plan.stats.standing_time_s = et.standing_s;
   plan.stats.expansions = result.stats.expansions;
   plan.stats.samples = geo.counters().by_kind();
   out.counters = geo.counters();

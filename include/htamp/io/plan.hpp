@@ -105,6 +105,9 @@ struct PlanStats {
   double planning_time_s = 0, footstep_time_s = 0;
   std::uint64_t plan_length = 0, expansions = 0;
   std::map<std::string, std::uint64_t> samples;  ///< per action kind
+  /// The execution-time estimate (humanoid/execution_time.hpp): total, walking and standing
+  /// seconds. Optional fields of the format (docs/formats.md).
+  std::optional<double> execution_time_s, walking_time_s, standing_time_s;
   friend bool operator==(const PlanStats&, const PlanStats&) = default;
 };
 

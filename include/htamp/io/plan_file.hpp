@@ -52,6 +52,9 @@ inline nlohmann::ordered_json plan_to_json(const Plan& p) {
                 {"plan_length", p.stats.plan_length},
                 {"expansions", p.stats.expansions},
                 {"samples", samples}};
+  if (p.stats.execution_time_s) j["stats"]["execution_time_s"] = *p.stats.execution_time_s;
+  if (p.stats.walking_time_s) j["stats"]["walking_time_s"] = *p.stats.walking_time_s;
+  if (p.stats.standing_time_s) j["stats"]["standing_time_s"] = *p.stats.standing_time_s;
   if (p.walking_geometry.radius || p.walking_geometry.box) {
     J w = J::object();
     if (p.walking_geometry.radius) w["radius"] = *p.walking_geometry.radius;
@@ -236,7 +239,12 @@ inline Plan parse_plan(std::string_view json_text, const std::string& source_nam
 
   {
     const Json& s = rd.object(rd.require(doc, "", "stats"), "stats");
-    rd.check_keys(s, "stats", {"planning_time_s", "footstep_time_s", "plan_length", "expansions", "samples"});
+    rd.check_keys(s, "stats", {"planning_time_s", "footstep_time_s", "plan_length", "expansions", "samples",
+                               "execution_time_s", "walking_time_s", "standing_time_s"});
+    for (const auto& [key, field] : {std::pair{"execution_time_s", &PlanStats::execution_time_s},
+                                     std::pair{"walking_time_s", &PlanStats::walking_time_s},
+                                     std::pair{"standing_time_s", &PlanStats::standing_time_s}})
+      if (s.contains(key)) p.stats.*field = detail::read_duration(rd, s.at(key), std::string("stats.") + key);
     p.stats.planning_time_s = detail::read_duration(rd, rd.require(s, "stats", "planning_time_s"), "stats.planning_time_s");
     p.stats.footstep_time_s = detail::read_duration(rd, rd.require(s, "stats", "footstep_time_s"), "stats.footstep_time_s");
     p.stats.plan_length = rd.count(rd.require(s, "stats", "plan_length"), "stats.plan_length");

@@ -38,6 +38,9 @@ struct FootstepParams {
   /// per its own step, and the trailing foot closes to stance_width - max_lateral from the lead.
   double max_lateral = 0;
   double max_turn = 0;      ///< heading change per step (rad)
+  /// Seconds per footstep of the robot's walking controller, for a plan's execution time
+  /// (humanoid/execution_time.hpp); 0: not known (footsteps are then not timed).
+  double step_duration = 0;
   /// Sole rectangle in the sole frame (left; the right is mirrored in y), for overlap checks.
   double sole_x_min = 0, sole_x_max = 0, sole_y_min = 0, sole_y_max = 0;
   /// Validation bounds of the swing foot relative to the stance foot (x forward, y toward the

@@ -97,9 +97,11 @@ inline VectorX walking_posture(const kin::Model& model) {
 /// 0.0885 m hip offset; steps are short so the walking volume stays shallow (it covers half a
 /// step either way); the soles (0.134 m wide) keep a 1 cm gap when the trailing foot closes in by
 /// max_lateral. The validation bounds are looser than the generation limits so rounding never
-/// trips them.
+/// trips them. A step takes 1 s, a chosen figure for a quasi-static walker of the DRC-HUBO's
+/// class (its plans' execution time; no walking controller is bundled).
 inline walking::FootstepParams footstep_params() {
   walking::FootstepParams p;
+  p.step_duration = 1.0;
   p.stance_width = 0.177;
   p.max_forward = 0.15;
   p.max_backward = 0.12;

@@ -83,8 +83,11 @@ inline Isometry3 press_pose(const Vector3& world_p, double yaw) {
 /// The JVRC-1's step limits: its stance width is twice the 0.096 m hip offset; steps as short as
 /// the DRC-HUBO's keep the walking volume shallow; the 0.08 m wide soles keep a 1 cm gap when the
 /// trailing foot closes in by max_lateral. Validation bounds are looser than the generation limits.
+/// A step takes 0.8 s, a chosen figure for a dynamic walker of its size (its plans' execution
+/// time; no walking controller is bundled).
 inline walking::FootstepParams footstep_params() {
   walking::FootstepParams p;
+  p.step_duration = 0.8;
   p.stance_width = 0.192;
   p.max_forward = 0.15;
   p.max_backward = 0.12;
