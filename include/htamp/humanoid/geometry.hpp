@@ -458,17 +458,11 @@ class HumanoidGeometry {
   /// For the deferred strategy: a route planned now, with the fields as they are (`fields_on`).
   std::optional<std::vector<Pose2>> plan_route_now(std::size_t from, std::size_t to, bool holding, std::size_t grasp,
                                                    const std::vector<bool>& fields_on, Rng& rng, const StopCondition& stop) {
-    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], fields_on[m]);
-    field_routes_->clear_roadmap();
-    field_holding_routes_->clear_roadmap();
-    fields_set_by_state_ = true;
     std::vector<Pose2> path;
-    const bool ok = walk_avoiding_fields(rec_.stances[from].base, rec_.stances[to].base, holding, grasp,
-                                         stop.with_iterations(4 * params_.route_iterations), rng, path);
-    fields_set_by_state_ = false;
-    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], true);
-    field_routes_->clear_roadmap();
-    field_holding_routes_->clear_roadmap();
+    const bool ok = in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>&) {
+      return walk_avoiding_fields(rec_.stances[from].base, rec_.stances[to].base, holding, grasp,
+                                  stop.with_iterations(4 * params_.route_iterations), rng, path);
+    });
     if (!ok) return std::nullopt;
     return path;
   }
@@ -481,13 +475,7 @@ class HumanoidGeometry {
                                  std::size_t grasp, const std::vector<bool>& fields_on, Rng& rng) {
     std::vector<Pose2> joined = first;
     joined.insert(joined.end(), second.begin() + (second.empty() ? 0 : 1), second.end());
-    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], fields_on[m]);
-    auto& planner = holding ? *field_holding_routes_ : *field_routes_;
-    if (holding) planner.set_volume(holding_volume(grasp));
-    planner.shorten(joined, rng);
-    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], true);
-    field_routes_->clear_roadmap();
-    field_holding_routes_->clear_roadmap();
+    in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) { return planner.shorten(joined, rng); });
     return joined;
   }
 
@@ -496,13 +484,7 @@ class HumanoidGeometry {
   /// where that takes fewer steps. The route as it is where nothing is saved.
   std::vector<Pose2> walk_forward(std::vector<Pose2> route, bool holding, std::size_t grasp,
                                   const std::vector<bool>& fields_on) {
-    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], fields_on[m]);
-    auto& planner = holding ? *field_holding_routes_ : *field_routes_;
-    if (holding) planner.set_volume(holding_volume(grasp));
-    planner.walk_forward(route);
-    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], true);
-    field_routes_->clear_roadmap();
-    field_holding_routes_->clear_roadmap();
+    in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) { return planner.walk_forward(route); });
     return route;
   }
 
@@ -726,6 +708,25 @@ class HumanoidGeometry {
     if (params_.strategy == RouteStrategy::Star)
       return free_routes_->plan_via_star(rec_.stances[0].base, a, b, stop, rng, path).solved();
     return free_routes_->plan(a, b, stop, rng, path).solved();
+  }
+
+  // Runs f(planner) with the fields world as one state has it (`fields_on`) and the route planner of
+  // that world for the walk (the held object's volume when holding); then every field is on again
+  // and the stars' edges, planned in the other world, are forgotten.
+  template <class F>
+  auto in_world_of_state(const std::vector<bool>& fields_on, bool holding, std::size_t grasp, F&& f) {
+    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], fields_on[m]);
+    field_routes_->clear_roadmap();
+    field_holding_routes_->clear_roadmap();
+    fields_set_by_state_ = true;
+    auto& planner = holding ? *field_holding_routes_ : *field_routes_;
+    if (holding) planner.set_volume(holding_volume(grasp));
+    const auto result = f(planner);
+    fields_set_by_state_ = false;
+    for (std::size_t m = 0; m < field_count(); ++m) world_.with_fields.set_object_enabled(world_.field_ids[m], true);
+    field_routes_->clear_roadmap();
+    field_holding_routes_->clear_roadmap();
+    return result;
   }
 
   bool walk_avoiding_fields(const Pose2& a, const Pose2& b, bool holding, std::size_t grasp, const StopCondition& stop,

@@ -89,7 +89,6 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     for (std::size_t m = 0; m < geo.field_count(); ++m) on[m] = result.states[i][domain.f(m)]->id == 1;
     return on;
   };
-  std::vector<std::vector<Pose2>> routes;  // per plan action, for footsteps
   std::vector<std::size_t> first_step;     // per plan action: its first step of the search's plan
   const auto is_walk = [](task::TemplateId t) { return t == move_template || t == move_holding_template; };
   for (std::size_t i = 0; i < result.plan.size(); ++i) {
@@ -115,12 +114,11 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
         }
         const Pose2 to = rec.stances[route.to].base;
         if (continues) {
-          routes.back() = geo.join_routes(routes.back(), waypoints, holding, route.grasp, fields_on, rng);
           std::visit(
               [&](auto& w) {
                 if constexpr (requires { w.route; }) {
                   w.to = to;
-                  w.route = routes.back();
+                  w.route = geo.join_routes(w.route, waypoints, holding, route.grasp, fields_on, rng);
                 }
               },
               plan.actions.back());
@@ -128,10 +126,9 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
         }
         const Pose2 from = rec.stances[route.from].base;
         if (holding)
-          plan.actions.push_back(io::MoveHoldingAction{geo.object_name(rec.grasps[route.grasp].object), from, to, waypoints});
+          plan.actions.push_back(io::MoveHoldingAction{geo.object_name(rec.grasps[route.grasp].object), from, to, std::move(waypoints)});
         else
-          plan.actions.push_back(io::MoveAction{from, to, waypoints});
-        routes.push_back(std::move(waypoints));
+          plan.actions.push_back(io::MoveAction{from, to, std::move(waypoints)});
         break;
       }
       case pick_template:
@@ -161,7 +158,6 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
           p.depart = std::move(back);
           plan.actions.push_back(std::move(p));
         }
-        routes.emplace_back();
         break;
       }
       case press_down_template:
@@ -174,7 +170,6 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
           plan.actions.push_back(io::PressDownAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
         else
           plan.actions.push_back(io::PressReleaseAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
-        routes.emplace_back();
         break;
       }
       default:
@@ -187,21 +182,18 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     if (!is_walk(spec.template_id)) continue;
     const bool holding = spec.template_id == move_holding_template;
     const Route& route = rec.routes[spec.args[holding ? 4 : 2].id];
-    routes[k] = geo.walk_forward(std::move(routes[k]), holding, route.grasp, fields_on_before(first_step[k]));
-    std::visit(
-        [&](auto& w) {
-          if constexpr (requires { w.route; }) w.route = routes[k];
-        },
-        plan.actions[k]);
+    std::vector<Pose2>& walked = *io::route_of(plan.actions[k]);
+    walked = geo.walk_forward(std::move(walked), holding, route.grasp, fields_on_before(first_step[k]));
   }
   plan.stats.planning_time_s = seconds_since(t0);
 
   // Footsteps: the paper's post-processing, for the final plan's routes only.
   const Clock::time_point tf = Clock::now();
-  for (std::size_t i = 0; i < routes.size(); ++i) {
-    if (routes[i].size() < 2) continue;
+  for (std::size_t i = 0; i < plan.actions.size(); ++i) {
+    const std::vector<Pose2>* route = io::route_of(plan.actions[i]);
+    if (!route || route->size() < 2) continue;
     const std::vector<bool> fields_on = fields_on_before(first_step[i]);
-    const auto steps = walking::plan_footsteps(routes[i], geo.footstep_params(),
+    const auto steps = walking::plan_footsteps(*route, geo.footstep_params(),
                                                [&](walking::Foot foot, const Pose2& sole) {
                                                  return geo.footprint_clear(foot, sole, fields_on);
                                                });

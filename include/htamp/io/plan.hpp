@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -90,6 +91,9 @@ inline const std::vector<Pose2>* route_of(const Action& a) noexcept {
   if (auto m = std::get_if<MoveAction>(&a)) return &m->route;
   if (auto m = std::get_if<MoveHoldingAction>(&a)) return &m->route;
   return nullptr;
+}
+inline std::vector<Pose2>* route_of(Action& a) noexcept {
+  return const_cast<std::vector<Pose2>*>(route_of(std::as_const(a)));
 }
 /// The stance of a standing action; nullopt for moves.
 inline std::optional<Pose2> stance_of(const Action& a) noexcept {
