@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <queue>
@@ -50,6 +51,12 @@ struct HbfParams {
   /// On every this-many-th re-expansion of a state, new samples for every condition of the graph
   /// (otherwise for the relaxed plan's conditions only); 0: never.
   std::size_t full_round_every = 4;
+  /// Deferred search: an open list of the preferred successors (helpful macros and actions) beside
+  /// the one of all, taking turns, and this many extra turns for it whenever h improves.
+  bool preferred_list = true;
+  std::size_t preferred_boost = 1000;
+  /// Deferred search: a third open list, type-based exploration over (h, depth) buckets.
+  bool type_based_exploration = true;
   /// Deferred search: a re-queued state's key is its h plus this times its expansion count.
   double reexpansion_penalty = 1.0;
   /// Call the progress callback every this many expansions (0: never).
@@ -309,6 +316,14 @@ class HbfSearch {
   // (key h + penalty * expansions), so it is re-expanded with new samples later: the probabilistic
   // completeness argument of HBF. A state whose evaluation ran out of budget before the goal became
   // relaxed-reachable is queued again with its old key instead of being treated as a dead end.
+  // Three open lists take turns, as Fast Downward's alternation does (`alt` of `single(h)`,
+  // `single(h, pref_only)` and `type_based([h, g])`):
+  //  - every successor by h;
+  //  - the preferred successors (helpful macros and actions) by h, boosted by `preferred_boost`
+  //    turns whenever h improves;
+  //  - type-based exploration (Xie, Mueller, Holte, AAAI 2014): a random entry of a random bucket
+  //    of successors of equal (h, depth), which goes on down a plateau that the other two leave for
+  //    the endless supply of new sampled states at its top.
   HbfResult<Value> deferred_best_first() {
     struct Entry {
       double key;
@@ -317,15 +332,66 @@ class HbfSearch {
       std::uint32_t node;
       bool operator>(const Entry& o) const { return std::tie(key, tier, seq) > std::tie(o.key, o.tier, o.seq); }
     };
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+    Queue open, preferred;
+    std::map<std::pair<double, std::uint32_t>, std::vector<Entry>> types;  // (h, depth) -> entries
+    std::vector<char> taken;  // per entry seq: popped from one of the lists
+    std::vector<std::uint32_t> depth(nodes_.size(), 0);
     std::unordered_map<State, std::uint32_t, StateHash> visited;  // lookups only
     std::uint64_t seq = 0;
+    auto push = [&](Entry e, bool is_preferred, bool typed) {
+      taken.push_back(0);
+      open.push(e);
+      if (is_preferred && params_.preferred_list) preferred.push(e);
+      if (typed && params_.type_based_exploration) types[{e.key, depth[e.node]}].push_back(e);
+    };
+    auto pop_queue = [&](Queue& q) -> std::optional<Entry> {
+      while (!q.empty()) {
+        const Entry e = q.top();
+        q.pop();
+        if (!taken[e.seq]) return e;
+      }
+      return std::nullopt;
+    };
+    auto pop_type = [&]() -> std::optional<Entry> {
+      while (!types.empty()) {
+        auto it = std::next(types.begin(), static_cast<std::ptrdiff_t>(uniform_index(rng_, types.size())));
+        auto& bucket = it->second;
+        const std::size_t i = uniform_index(rng_, bucket.size());
+        const Entry e = bucket[i];
+        bucket[i] = bucket.back();
+        bucket.pop_back();
+        if (bucket.empty()) types.erase(it);
+        if (!taken[e.seq]) return e;
+      }
+      return std::nullopt;
+    };
+    // Fast Downward's alternation: of the lists with entries, the one with the fewest turns so far.
+    long turns[3] = {0, 0, 0};
+    auto pop = [&]() -> std::optional<Entry> {
+      bool has[3] = {!open.empty(), !preferred.empty(), !types.empty()};
+      while (true) {
+        int k = -1;
+        for (int i = 0; i < 3; ++i)
+          if (has[i] && (k < 0 || turns[i] < turns[k])) k = i;
+        if (k < 0) return std::nullopt;
+        ++turns[k];
+        std::optional<Entry> e = k == 0 ? pop_queue(open) : k == 1 ? pop_queue(preferred) : pop_type();
+        if (e) {
+          taken[e->seq] = 1;
+          return e;
+        }
+        has[k] = false;
+      }
+    };
+    double best_h = infinity;
     visited.emplace(nodes_[0].state, 0);
-    open.push({0.0, 0, seq++, 0});
-    while (!open.empty()) {
+    push({0.0, 0, seq++, 0}, false, false);
+    while (true) {
       if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
-      const Entry e = open.top();
-      open.pop();
+      const std::optional<Entry> popped = pop();
+      if (!popped) break;
+      const Entry e = *popped;
       const bool reexpansion = nodes_[e.node].expansions > 0;
       Evaluation ev = evaluate(nodes_[e.node].state, nodes_[e.node].expansions);
       ++stats_.expansions;
@@ -333,10 +399,14 @@ class HbfSearch {
       const std::size_t k = ++nodes_[e.node].expansions;
       if (e.node == 0 && k == 1) stats_.initial_h = ev.h;
       stats_.best_h = std::min(stats_.best_h, ev.h);
+      if (ev.h < best_h) {
+        if (best_h < infinity) turns[1] -= static_cast<long>(params_.preferred_boost);
+        best_h = ev.h;
+      }
       if (ev.h == infinity && ev.can_produce) {
         // The budget ran out before the goal became relaxed-reachable: not a dead end, an
         // unfinished evaluation. Keep the key it had, behind its peers, and evaluate it again later.
-        open.push({e.key + params_.reexpansion_penalty * static_cast<double>(k), 3, seq++, e.node});
+        push({e.key + params_.reexpansion_penalty * static_cast<double>(k), 3, seq++, e.node}, false, false);
         report_progress(open.size());
         continue;
       }
@@ -347,12 +417,13 @@ class HbfSearch {
         }
         const int tier = succ.tier;
         const std::uint32_t child = add_node(e.node, std::move(succ));
+        depth.push_back(depth[e.node] + 1);
         visited.emplace(nodes_[child].state, child);
         if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
-        open.push({ev.h, tier, seq++, child});
+        push({ev.h, tier, seq++, child}, tier <= 1, true);
       }
       if (ev.can_produce)
-        open.push({ev.h + params_.reexpansion_penalty * static_cast<double>(k), 3, seq++, e.node});
+        push({ev.h + params_.reexpansion_penalty * static_cast<double>(k), 3, seq++, e.node}, false, false);
       report_progress(open.size());
     }
     return finish(Status::NoSolution, no_id);
