@@ -1,5 +1,5 @@
-// The deferred search's open lists (task/search.hpp): the list of all successors alone, against
-// the three taking turns (with the preferred list, boosted, and type-based exploration).
+// The deferred search's open lists (task/search.hpp), the list of all successors alone against
+// the three taking turns; and loop_free, which takes a plan's loops out.
 #include <catch2/catch.hpp>
 
 #include "htamp/task/task.hpp"
@@ -60,4 +60,18 @@ TEST_CASE("The open lists change nothing where greedy search goes straight", "[t
   CHECK(turns.solved == 10);
   CHECK(turns.valid == 10);
   CHECK(turns.expansions == alone.expansions);
+}
+
+TEST_CASE("A plan loses its loops: steps that bring the state back to one it had", "[task][hbf][loops]") {
+  // States are integers, a step adds itself: 0 +1 -1 (back at 0) +2 +3 -3 (back at 2) +1.
+  const auto add = [](int state, int step) { return state + step; };
+  CHECK(loop_free(0, std::vector<int>{1, -1, 2, 3, -3, 1}, add) == std::vector<int>{2, 1});
+  // Nested: 0 +1 +2 -2 -1 (back at 1, then at 0) +5.
+  CHECK(loop_free(0, std::vector<int>{1, 2, -2, -1, 5}, add) == std::vector<int>{5});
+  // A loop that ends where the plan ends: the final state is kept.
+  CHECK(loop_free(0, std::vector<int>{4, 1, -1}, add) == std::vector<int>{4});
+  // No loop: every step stays.
+  CHECK(loop_free(0, std::vector<int>{1, 1, 1}, add) == std::vector<int>{1, 1, 1});
+  // A step to a state seen before, after a step away from it: only the loop goes.
+  CHECK(loop_free(0, std::vector<int>{3, 1, 1, -2, 7}, add) == std::vector<int>{3, 7});
 }

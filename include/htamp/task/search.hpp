@@ -59,6 +59,8 @@ struct HbfParams {
   bool type_based_exploration = true;
   /// Deferred search: a re-queued state's key is its h plus this times its expansion count.
   double reexpansion_penalty = 1.0;
+  /// The plan found loses its loops (`loop_free`): steps that bring the state back to one it had.
+  bool drop_plan_loops = true;
   /// Call the progress callback every this many expansions (0: never).
   std::size_t progress_every = 0;
 };
@@ -71,6 +73,7 @@ struct HbfStats {
   std::size_t generated = 0;     ///< new search states
   std::size_t duplicate_states = 0;
   std::size_t macros = 0;        ///< helpful macros proposed
+  std::size_t loop_steps_dropped = 0;  ///< steps of the plan found that brought a state back (drop_plan_loops)
   std::size_t sampler_calls = 0, samples_produced = 0, duplicate_samples = 0, sampler_failures = 0;
   std::size_t graph_actions = 0, graph_conditions = 0, samplers = 0;
   std::size_t test_evaluations = 0, test_cache_hits = 0;
@@ -97,6 +100,32 @@ struct HbfProgress {
   std::size_t open = 0;
 };
 using HbfProgressCallback = std::function<void(const HbfProgress&)>;
+
+/// The steps of a plan without its loops: where the state after step j is the state before step
+/// i (i <= j), steps i to j go (a press the next press undoes, a walk there and back). Each kept
+/// step starts from the very state it started from before, so the plan stays applicable and
+/// reaches the same goal state. `apply(state, step)` is the state after step.
+template <class S, class Step, class Apply, class Hash = std::hash<S>>
+std::vector<Step> loop_free(const S& initial, const std::vector<Step>& steps, Apply apply, Hash hash = {}) {
+  std::vector<S> states{initial};
+  std::vector<Step> kept;
+  std::unordered_map<S, std::size_t, Hash> first_seen(8, hash);  // lookups only
+  first_seen.emplace(initial, 0);
+  for (const Step& step : steps) {
+    S next = apply(states.back(), step);
+    if (const auto it = first_seen.find(next); it != first_seen.end()) {
+      const std::size_t k = it->second;  // back where the plan was after k steps
+      for (std::size_t i = k + 1; i < states.size(); ++i) first_seen.erase(states[i]);
+      states.resize(k + 1);
+      kept.resize(k);
+      continue;
+    }
+    first_seen.emplace(next, states.size());
+    states.push_back(std::move(next));
+    kept.push_back(step);
+  }
+  return kept;
+}
 
 namespace detail {
 
@@ -522,6 +551,12 @@ class HbfSearch {
       for (std::uint32_t n = goal_node; n != 0; n = nodes_[n].parent)
         ids.insert(ids.begin(), nodes_[n].via.begin(), nodes_[n].via.end());
       auto oracle = problem_.oracle();
+      if (params_.drop_plan_loops) {
+        const std::size_t before = ids.size();
+        ids = loop_free(problem_.initial_state(), ids,
+                        [&](const State& x, ActionId a) { return apply(graph_.actions()[a], x); }, StateHash{});
+        stats_.loop_steps_dropped = before - ids.size();
+      }
       State s = problem_.initial_state();
       res.states.push_back(problem_.typed(s));
       for (ActionId a : ids) {
