@@ -4,9 +4,12 @@
 // median footstep time. Every solved plan is re-checked by the independent validator; an invalid
 // one aborts the run (a wrong plan is a defect, not a data point).
 //   bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b,..]
-//                   [--strategies a,b,..]
+//                   [--strategies a,b,..] [--searches ehc,gbfs]
+// Both search controls by default (enforced hill climbing, the planner's default, and the paper's
+// deferred GBFS). A failed run counts in the time median at the time limit, as the paper counts it.
 // Figures: scenario_<name>_<strategy>_{success,median_s,mad_s,plan_length,footsteps_ms} for the
-// DRC-HUBO, scenario_<robot>_<name>_<strategy>_... for another robot.
+// DRC-HUBO with EHC, scenario_<name>_<strategy>_gbfs_... with GBFS, scenario_<robot>_<name>_... for
+// another robot.
 
 #include <cmath>
 #include <cstdio>
@@ -37,8 +40,19 @@ humanoid::RouteStrategy strategy_of(const std::string& s) {
   std::exit(2);
 }
 
+humanoid::PlannerOptions options_of(const std::string& search) {
+  humanoid::PlannerOptions o;
+  if (search == "gbfs") o.hbf.search = task::SearchControl::DeferredBestFirst;
+  else if (search == "ehc") o.hbf.search = task::SearchControl::EnforcedHillClimbing;
+  else {
+    std::fprintf(stderr, "bench_scenarios: unknown search \"%s\" (ehc, gbfs)\n", search.c_str());
+    std::exit(2);
+  }
+  return o;
+}
+
 struct Cell {
-  std::string robot, scenario, strategy;
+  std::string robot, scenario, strategy, search;
   int trials = 0, solved = 0;
   std::vector<double> seconds, length, footsteps_ms;
   std::vector<double> footsteps, steps_per_m, execution_s;  // plan quality
@@ -57,6 +71,7 @@ struct Settings {
   int trials = 20;
   double time_limit = 60.0;
   std::vector<std::string> scenarios{"blocks", "swap", "puzzle"}, strategies{"star", "rrt", "deferred"};
+  std::vector<std::string> searches{"ehc", "gbfs"};
 };
 
 /// Runs every cell of `robot`; false when a plan is invalid (the run stops).
@@ -68,21 +83,28 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
   const std::string suffix = rname == "drchubo" ? "" : "_" + rname;
   for (const std::string& name : set.scenarios) {
     const io::Scenario sc = io::load_scenario(std::string(HTAMP_SOURCE_DIR) + "/examples/scenarios/" + name + suffix + ".json");
-    for (const std::string& strategy : set.strategies) {
+    for (const std::string& strategy : set.strategies)
+    for (const std::string& search : set.searches) {
       Cell cell;
       cell.robot = rname;
       cell.scenario = name;
       cell.strategy = strategy;
+      cell.search = search;
       for (int seed = 1; seed <= set.trials; ++seed) {
-        humanoid::PlannerOptions o;
+        humanoid::PlannerOptions o = options_of(search);
         o.strategy = strategy_of(strategy);
         o.seed = static_cast<std::uint64_t>(seed);
         o.time_limit = set.time_limit;
         const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, sc, o);
         ++cell.trials;
-        std::fprintf(stderr, "  %s %s %s seed %d: %s, %.2f s\n", rname.c_str(), name.c_str(), strategy.c_str(), seed,
+        std::fprintf(stderr, "  %s %s %s %s seed %d: %s, %.2f s\n", rname.c_str(), name.c_str(), strategy.c_str(),
+                     search.c_str(), seed,
                      out.solved() ? "solved" : out.plan.reason.c_str(), out.plan.stats.planning_time_s);
-        if (!out.solved()) continue;
+        if (!out.solved()) {
+          // Counted at the limit, as the paper's Fig. 10 counts a failed run.
+          cell.seconds.push_back(set.time_limit);
+          continue;
+        }
         const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(robot, sc, out.plan, {}, fcl_only);
         if (!report.valid()) {
           std::fprintf(stderr, "bench_scenarios: %s %s %s seed %d: the plan is INVALID (%zu violations)\n", rname.c_str(),
@@ -97,7 +119,8 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         if (const double m = route_metres(out.plan); m > 0) cell.steps_per_m.push_back(static_cast<double>(out.plan.footsteps.size()) / m);
         cell.execution_s.push_back(out.plan.stats.execution_time_s.value_or(0));
       }
-      const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy;
+      const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy +
+                              (search == "ehc" ? "" : "_" + search);
       bench::figure((key + "_success").c_str(), 100.0 * cell.solved / cell.trials);
       bench::figure((key + "_median_s").c_str(), bench::median(cell.seconds));
       bench::figure((key + "_mad_s").c_str(), bench::mad(cell.seconds));
@@ -125,9 +148,10 @@ int main(int argc, char** argv) {
     else if (a == "--time-limit" && has_value) set.time_limit = std::atof(argv[++i]);
     else if (a == "--scenarios" && has_value) set.scenarios = bench::split_list(argv[++i]);
     else if (a == "--strategies" && has_value) set.strategies = bench::split_list(argv[++i]);
+    else if (a == "--searches" && has_value) set.searches = bench::split_list(argv[++i]);
     else if (a == "--robot" && has_value) robots = bench::split_list(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b]\n");
+      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs]\n");
       return 2;
     }
   }
@@ -141,29 +165,33 @@ int main(int argc, char** argv) {
       return 2;
     }
   for (const std::string& s : set.strategies) strategy_of(s);  // refuse a bad name before any run
+  for (const std::string& s : set.searches) options_of(s);
   std::vector<Cell> cells;
   for (const std::string& r : robots) {
     const bool ok = r == "drchubo" ? run_robot(instances::bundled_drchubo(), set, cells)
                                    : run_robot(instances::bundled_jvrc1(), set, cells);
     if (!ok) return 1;
   }
-  // The table, laid out like the paper's Fig. 10 (time limit per run: --time-limit).
+  // The table, laid out like the paper's Fig. 10 (time limit per run: --time-limit; a failed run
+  // counts in the time median at the limit, as the paper counts it).
   // Plan quality beside it (medians of the solved runs): footsteps, footsteps per metre of route,
   // and the execution-time estimate (stats.execution_time_s).
-  std::printf("\n%-8s %-8s %-9s %8s %18s %12s %14s %10s %8s %11s\n", "robot", "scenario", "strategy", "success",
+  std::printf("\ntime: median (MAD) of every run, a failed run at the limit (%.0f s); the rest: of the solved runs\n",
+              set.time_limit);
+  std::printf("%-8s %-8s %-9s %-6s %8s %18s %12s %14s %10s %8s %11s\n", "robot", "scenario", "strategy", "search", "success",
               "time median (MAD)", "plan length", "footsteps ms", "footsteps", "per m", "execution");
   for (const Cell& c : cells) {
     char time[64] = "-", length[32] = "-", steps[32] = "-", nsteps[32] = "-", per_m[32] = "-", exec[32] = "-";
+    std::snprintf(time, sizeof time, "%.2f (%.2f) s", bench::median(c.seconds), bench::mad(c.seconds));
     if (c.solved > 0) {
-      std::snprintf(time, sizeof time, "%.2f (%.2f) s", bench::median(c.seconds), bench::mad(c.seconds));
       std::snprintf(length, sizeof length, "%.0f", bench::median(c.length));
       std::snprintf(steps, sizeof steps, "%.1f", bench::median(c.footsteps_ms));
       std::snprintf(nsteps, sizeof nsteps, "%.0f", bench::median(c.footsteps));
       if (!c.steps_per_m.empty()) std::snprintf(per_m, sizeof per_m, "%.1f", bench::median(c.steps_per_m));
       std::snprintf(exec, sizeof exec, "%.0f s", bench::median(c.execution_s));
     }
-    std::printf("%-8s %-8s %-9s %7.0f%% %18s %12s %14s %10s %8s %11s\n", c.robot.c_str(), c.scenario.c_str(),
-                c.strategy.c_str(), 100.0 * c.solved / c.trials, time, length, steps, nsteps, per_m, exec);
+    std::printf("%-8s %-8s %-9s %-6s %7.0f%% %18s %12s %14s %10s %8s %11s\n", c.robot.c_str(), c.scenario.c_str(),
+                c.strategy.c_str(), c.search.c_str(), 100.0 * c.solved / c.trials, time, length, steps, nsteps, per_m, exec);
   }
   return 0;
 }
