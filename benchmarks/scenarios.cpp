@@ -107,8 +107,8 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         }
         const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(robot, sc, out.plan, {}, fcl_only);
         if (!report.valid()) {
-          std::fprintf(stderr, "bench_scenarios: %s %s %s seed %d: the plan is INVALID (%zu violations)\n", rname.c_str(),
-                       name.c_str(), strategy.c_str(), seed, report.violations.size());
+          std::fprintf(stderr, "bench_scenarios: %s %s %s %s seed %d: the plan is INVALID (%zu violations)\n", rname.c_str(),
+                       name.c_str(), strategy.c_str(), search.c_str(), seed, report.violations.size());
           return false;
         }
         ++cell.solved;

@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
-#include <limits>
 #include <map>
 #include <optional>
 #include <queue>
@@ -364,11 +363,11 @@ class HbfSearch {
     using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
     Queue open, preferred;
     std::map<std::pair<double, std::uint32_t>, std::vector<Entry>> types;  // (h, depth) -> entries
-    std::vector<char> taken;  // per entry seq: popped from one of the lists
+    std::vector<char> taken;  // per entry (its seq): popped from one of the lists
     std::vector<std::uint32_t> depth(nodes_.size(), 0);
     std::unordered_map<State, std::uint32_t, StateHash> visited;  // lookups only
-    std::uint64_t seq = 0;
-    auto push = [&](Entry e, bool is_preferred, bool typed) {
+    auto push = [&](double key, int tier, std::uint32_t node, bool is_preferred, bool typed) {
+      const Entry e{key, tier, taken.size(), node};
       taken.push_back(0);
       open.push(e);
       if (is_preferred && params_.preferred_list) preferred.push(e);
@@ -415,7 +414,7 @@ class HbfSearch {
     };
     double best_h = infinity;
     visited.emplace(nodes_[0].state, 0);
-    push({0.0, 0, seq++, 0}, false, false);
+    push(0.0, 0, 0, false, false);
     while (true) {
       if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
       const std::optional<Entry> popped = pop();
@@ -435,7 +434,7 @@ class HbfSearch {
       if (ev.h == infinity && ev.can_produce) {
         // The budget ran out before the goal became relaxed-reachable: not a dead end, an
         // unfinished evaluation. Keep the key it had, behind its peers, and evaluate it again later.
-        push({e.key + params_.reexpansion_penalty * static_cast<double>(k), 3, seq++, e.node}, false, false);
+        push(e.key + params_.reexpansion_penalty * static_cast<double>(k), 3, e.node, false, false);
         report_progress(open.size());
         continue;
       }
@@ -449,10 +448,10 @@ class HbfSearch {
         depth.push_back(depth[e.node] + 1);
         visited.emplace(nodes_[child].state, child);
         if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
-        push({ev.h, tier, seq++, child}, tier <= 1, true);
+        push(ev.h, tier, child, tier <= 1, true);
       }
       if (ev.can_produce)
-        push({ev.h + params_.reexpansion_penalty * static_cast<double>(k), 3, seq++, e.node}, false, false);
+        push(ev.h + params_.reexpansion_penalty * static_cast<double>(k), 3, e.node, false, false);
       report_progress(open.size());
     }
     return finish(Status::NoSolution, no_id);
