@@ -104,6 +104,7 @@ if(HTAMP_BUILD_TESTS)
   enable_testing()
 endif()
 if(HTAMP_BUILD_EXAMPLES OR HTAMP_BUILD_TESTS OR HTAMP_BUILD_BENCHMARKS)
+  add_subdirectory(src)              # htamp_compiled: heavy non-template functions, compiled once
   add_subdirectory(tools/instances)  # htamp_instances: what the programs below share, compiled once
 endif()
 if(HTAMP_BUILD_EXAMPLES)

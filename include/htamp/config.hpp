@@ -17,6 +17,24 @@
 #define HTAMP_ASSERT(cond) ((void)0)
 #endif
 
+/// Separate compilation (the project's own programs and tests; a user may do the same): with
+/// HTAMP_SEPARATE_COMPILATION defined, the heavy non-template functions marked HTAMP_DECL are only
+/// declared by their headers and compiled once, in the units of src/ (which define
+/// HTAMP_COMPILING_SOURCES). Without it (the default) htamp stays header-only and they are inline.
+/// Why: a non-template inline function's body instantiates the Eigen templates it uses in every
+/// unit that includes its header, called or not (DlsHierarchy: 6.5 s of GCC per unit).
+#ifdef HTAMP_SEPARATE_COMPILATION
+#define HTAMP_DECL
+#ifdef HTAMP_COMPILING_SOURCES
+#define HTAMP_HEADER_DEFINITIONS 1
+#else
+#define HTAMP_HEADER_DEFINITIONS 0
+#endif
+#else
+#define HTAMP_DECL inline
+#define HTAMP_HEADER_DEFINITIONS 1
+#endif
+
 namespace htamp {
 /// Every error htamp throws is an htamp::Error (or derives from it).
 class Error : public std::runtime_error {
