@@ -87,8 +87,8 @@ HTAMP_DECL void DlsLevelWorkspace::decompose_A() {
 }
 
 HTAMP_DECL void DlsHierarchy::add_level(std::size_t k, const Eigen::Ref<const MatrixX>& J,
-                                          const Eigen::Ref<const VectorX>& e, const DlsParams& p, Eigen::Ref<MatrixX> N,
-                                          Eigen::Ref<VectorX> dq) {
+                                         const Eigen::Ref<const VectorX>& e, const DlsParams& p, Eigen::Ref<MatrixX> N,
+                                         Eigen::Ref<VectorX> dq) {
   DlsLevelWorkspace& w = levels_[k];
   w.JN.noalias() = J * N;
   w.r = e;
