@@ -32,7 +32,7 @@ ROBOT_NAMES = re.compile(r"drc-?hubo|jvrc", re.IGNORECASE)
 
 inc = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 bad = []
-for path in sorted(ROOT.rglob("*.hpp")):
+for path in sorted([*ROOT.rglob("*.hpp"), *ROOT.rglob("*.ipp")]):
     rel = path.relative_to(ROOT)
     layer = rel.parts[0] if len(rel.parts) > 1 else None
     if layer is not None and layer not in ALLOWED:
@@ -71,4 +71,4 @@ for path in sorted(ROOT.rglob("*.hpp")):
 if bad:
     print("include-layer violations:\n  " + "\n  ".join(bad))
     sys.exit(1)
-print(f"include-layer rules hold, no robot named outside robots/ ({sum(1 for _ in ROOT.rglob('*.hpp'))} headers)")
+print(f"include-layer rules hold, no robot named outside robots/ ({sum(1 for _ in ROOT.rglob('*.hpp'))} headers, {sum(1 for _ in ROOT.rglob('*.ipp'))} .ipp files)")

@@ -1,4 +1,3 @@
 // The ik/ functions that htamp compiles once when HTAMP_SEPARATE_COMPILATION is defined
 // (config.hpp): their headers then only declare them.
-#define HTAMP_COMPILING_SOURCES
-#include "htamp/ik/dls_hierarchy.hpp"
+#include "htamp/ik/dls_hierarchy.ipp"

@@ -17,22 +17,19 @@
 #define HTAMP_ASSERT(cond) ((void)0)
 #endif
 
-/// Separate compilation (the project's own programs and tests; a user may do the same): with
-/// HTAMP_SEPARATE_COMPILATION defined, the heavy non-template functions marked HTAMP_DECL are only
-/// declared by their headers and compiled once, in the units of src/ (which define
-/// HTAMP_COMPILING_SOURCES). Without it (the default) htamp stays header-only and they are inline.
-/// Why: a non-template inline function's body instantiates the Eigen templates it uses in every
-/// unit that includes its header, called or not (DlsHierarchy: 6.5 s of GCC per unit).
+/// Separate compilation (the project's own programs and tests; a user may do the same): a heavy
+/// non-template function is declared HTAMP_DECL in its header and defined in the `.ipp` file beside
+/// it. By default (HTAMP_HEADER_ONLY) the header includes its `.ipp` and the function is inline. With
+/// HTAMP_SEPARATE_COMPILATION defined the header only declares it, and one unit of src/ includes
+/// the `.ipp` and compiles it once. Why: a non-template inline function's body instantiates the
+/// Eigen and JSON templates it uses in every unit that includes its header, called or not
+/// (DlsHierarchy: 6.5 s of GCC per unit).
 #ifdef HTAMP_SEPARATE_COMPILATION
 #define HTAMP_DECL
-#ifdef HTAMP_COMPILING_SOURCES
-#define HTAMP_HEADER_DEFINITIONS 1
-#else
-#define HTAMP_HEADER_DEFINITIONS 0
-#endif
+#define HTAMP_HEADER_ONLY 0
 #else
 #define HTAMP_DECL inline
-#define HTAMP_HEADER_DEFINITIONS 1
+#define HTAMP_HEADER_ONLY 1
 #endif
 
 namespace htamp {
