@@ -2,12 +2,11 @@
 # declare them), linked by the tools, the examples, the tests and the benchmarks instead of
 # instantiated in each of their units. One library each, so that a program builds only the ones
 # it calls (htamp-plan: robots and plan; htamp-validate: robots and validate).
-# One unit per bundled robot in plan and validate, so that a program's units compile side by side.
 foreach(part robots plan validate)
   if(part STREQUAL "robots")
     add_library(htamp_instances_${part} STATIC robots.cpp)
   else()
-    add_library(htamp_instances_${part} STATIC ${part}_drchubo.cpp ${part}_jvrc1.cpp)
+    add_library(htamp_instances_${part} STATIC ${part}_fcl.cpp)
   endif()
   target_link_libraries(htamp_instances_${part} PUBLIC htamp::htamp htamp_compiled PRIVATE htamp_warnings)
   target_include_directories(htamp_instances_${part} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

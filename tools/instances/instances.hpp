@@ -3,9 +3,9 @@
 // humanoid::plan_scenario and humanoid::validate_plan for each bundled robot in the FCL backend, and
 // (programs.hpp) the same behind plain functions for a unit that includes no template.
 // A unit that includes this after the library headers does not instantiate them itself (the
-// definitions are in plan_<robot>.cpp and validate_<robot>.cpp of the htamp_instances library,
-// which the tools, the examples, the tests and the benchmarks link); a unit that does not include
-// it still compiles, only slower. A project does the same for its own robot: one unit with `template ...`,
+// definitions are in plan_fcl.cpp and validate_fcl.cpp of the htamp_instances library, which the
+// tools, the examples, the tests and the benchmarks link); a unit that does not include it still
+// compiles, only slower. A project does the same for its own robot: one unit with `template ...`,
 // one header with `extern template ...`.
 
 #include "htamp/backends/fcl/backend.hpp"

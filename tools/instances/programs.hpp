@@ -59,8 +59,8 @@ const drchubo::Robot& bundled_drchubo();
 const jvrc1::Robot& bundled_jvrc1();
 
 namespace detail {
-// One unit per bundled robot and program part (plan_<robot>.cpp, validate_<robot>.cpp);
-// plan() and validate() pick the robot's.
+// One unit per program part for all bundled robots (plan_fcl.cpp, validate_fcl.cpp): their
+// planners share most of what they instantiate; plan() and validate() pick the robot's.
 humanoid::PlanOutcome plan_robot(const drchubo::Robot&, const io::Scenario&, const humanoid::PlannerOptions&);
 humanoid::PlanOutcome plan_robot(const jvrc1::Robot&, const io::Scenario&, const humanoid::PlannerOptions&);
 humanoid::ValidationReport validate_robot(const drchubo::Robot&, const io::Scenario&, const io::Plan&,
@@ -69,7 +69,7 @@ humanoid::ValidationReport validate_robot(const jvrc1::Robot&, const io::Scenari
                                           const humanoid::ValidateOptions&);
 }  // namespace detail
 
-/// humanoid::plan_scenario in the FCL backend for the loaded robot. (plan_<robot>.cpp)
+/// humanoid::plan_scenario in the FCL backend for the loaded robot. (plan_fcl.cpp)
 inline humanoid::PlanOutcome plan(const RobotHandle& robot, const io::Scenario& scenario,
                                   const humanoid::PlannerOptions& options) {
   return robot.drchubo ? detail::plan_robot(*robot.drchubo, scenario, options)
@@ -77,7 +77,7 @@ inline humanoid::PlanOutcome plan(const RobotHandle& robot, const io::Scenario& 
 }
 
 /// humanoid::validate_plan for the loaded robot in a world of its own in FCL, every pair through
-/// FCL's narrow phase (backends::FclPairPolicy::FclOnly). (validate_<robot>.cpp)
+/// FCL's narrow phase (backends::FclPairPolicy::FclOnly). (validate_fcl.cpp)
 inline humanoid::ValidationReport validate(const RobotHandle& robot, const io::Scenario& scenario,
                                            const io::Plan& plan, const humanoid::ValidateOptions& options = {}) {
   return robot.drchubo ? detail::validate_robot(*robot.drchubo, scenario, plan, options)
