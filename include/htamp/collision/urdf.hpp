@@ -5,9 +5,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
-#include <fstream>
 #include <functional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -83,18 +81,12 @@ RobotGeometry robot_geometry_from_urdf(const urdf::ModelInterface& urdf, FrameOf
 /// adjacent in the URDF and in the kinematic tree allowed to touch; meshes as `meshes` gives them.
 /// Throws htamp::Error when the file cannot be read or parsed, or a link with geometry has no
 /// frame in `model`.
-inline RobotGeometry load_robot_geometry(const std::string& urdf_path, const kin::Model& model,
-                                         std::vector<std::string>* skipped = nullptr, const MeshShapes& meshes = {}) {
-  std::ifstream in(urdf_path, std::ios::binary);
-  HTAMP_CHECK(static_cast<bool>(in), "load_robot_geometry: cannot open '" + urdf_path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(ss.str());
-  HTAMP_CHECK(urdf != nullptr, "load_robot_geometry: '" + urdf_path + "' is not a valid URDF");
-  RobotGeometry g = robot_geometry_from_urdf(
-      *urdf, [&model](const std::string& link) { return model.frame_id(link); }, skipped, meshes);
-  allow_adjacent_bodies(g, model);
-  return g;
-}
+HTAMP_DECL RobotGeometry load_robot_geometry(const std::string& urdf_path, const kin::Model& model,
+                                             std::vector<std::string>* skipped = nullptr,
+                                             const MeshShapes& meshes = {});
 
 }  // namespace htamp::collision
+
+#if HTAMP_HEADER_ONLY
+#include "htamp/collision/urdf.ipp"
+#endif

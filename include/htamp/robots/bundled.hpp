@@ -10,6 +10,7 @@
 #include <string_view>
 #include <variant>
 
+#include "htamp/config.hpp"
 #include "htamp/kinematics/urdf.hpp"
 #include "htamp/robots/any_robot.hpp"
 #include "htamp/robots/drchubo/robot.hpp"
@@ -22,19 +23,7 @@ namespace htamp::robots {
 /// read as a JVRC-1, any other as a DRC-HUBO. Throws kin::UrdfError (a URDF
 /// that is not a variant of a bundled robot, naming the file and what does not fit) or
 /// htamp::Error (an unknown name, listing the bundled ones).
-inline std::unique_ptr<const AnyRobot> load_robot(const std::string& model, const std::string& model_path) {
-  if (!model_path.empty()) {
-    // A variant of whichever bundled robot its joints name.
-    if (kin::load_urdf(model_path).has_joint(jvrc1::right_leg_joints[0]))
-      return std::make_unique<const AnyRobot>(std::in_place_type<jvrc1::Robot>, model_path);
-    return std::make_unique<const AnyRobot>(std::in_place_type<drchubo::Robot>, model_path);
-  }
-  if (model == "drchubo") return std::make_unique<const AnyRobot>(std::in_place_type<drchubo::Robot>);
-  if (model == "jvrc1") return std::make_unique<const AnyRobot>(std::in_place_type<jvrc1::Robot>);
-  std::string names;
-  for (const std::string_view n : bundled_names) names += (names.empty() ? "\"" : ", \"") + std::string(n) + "\"";
-  throw Error("no bundled robot is named \"" + model + "\" (bundled: " + names + "; or the path of a URDF file)");
-}
+HTAMP_DECL std::unique_ptr<const AnyRobot> load_robot(const std::string& model, const std::string& model_path);
 
 /// Calls f(robot) with the loaded robot as its own type.
 template <class F>
@@ -43,3 +32,7 @@ decltype(auto) visit(const AnyRobot& robot, F&& f) {
 }
 
 }  // namespace htamp::robots
+
+#if HTAMP_HEADER_ONLY
+#include "htamp/robots/bundled.ipp"
+#endif

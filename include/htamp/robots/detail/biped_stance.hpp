@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include "htamp/config.hpp"
 #include "htamp/constraints/support_polygon.hpp"
 #include "htamp/constraints/tsr.hpp"
 #include "htamp/core/angles.hpp"
@@ -27,22 +28,7 @@ struct BipedStance {
   /// From a posture with both soles flat on the floor: the walking base is their midpoint, at
   /// their height, heading along the right sole's x axis.
   static BipedStance from_posture(const kin::Model& m, const VectorX& posture, Index l_sole, Index r_sole,
-                                  std::array<constraints::SoleRectangle, 2> rects) {
-    BipedStance b;
-    b.l_sole = l_sole;
-    b.r_sole = r_sole;
-    b.sole_rect = rects;
-    kin::Data d(m);
-    kin::forward_kinematics(m, d, posture);
-    const Isometry3 wl = kin::frame_placement(m, d, l_sole), wr = kin::frame_placement(m, d, r_sole);
-    Isometry3 world_T_base = Isometry3::Identity();
-    world_T_base.translation() = 0.5 * (wl.translation() + wr.translation());
-    const Isometry3 base_T_world = world_T_base.inverse();
-    b.base_T_root = base_T_world * kin::base_placement(posture);
-    b.base_T_sole = {base_T_world * wl, base_T_world * wr};
-    b.walk_ready_q = b.at_base(Pose2{}, posture);
-    return b;
-  }
+                                  std::array<constraints::SoleRectangle, 2> rects);
 
   /// `q`'s joints with its root placed so that the walking base is at `base`.
   VectorX at_base(const Pose2& base, const VectorX& q) const {
@@ -82,3 +68,7 @@ struct BipedStance {
 };
 
 }  // namespace htamp::robots::detail
+
+#if HTAMP_HEADER_ONLY
+#include "htamp/robots/detail/biped_stance.ipp"
+#endif

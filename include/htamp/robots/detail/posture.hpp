@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "htamp/config.hpp"
 #include "htamp/core/types.hpp"
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/model.hpp"
@@ -32,12 +33,10 @@ inline void set_joints(const kin::Model& model, Eigen::Ref<VectorX> q, const std
 
 /// Raises or lowers the floating base of q so that the two sole frames' mean height is z = 0
 /// (computed by forward kinematics).
-inline void stand_on_floor(const kin::Model& model, VectorX& q, std::string_view left_sole, std::string_view right_sole) {
-  kin::Data data(model);
-  kin::forward_kinematics(model, data, q);
-  const double zl = kin::frame_placement(model, data, model.frame_id(left_sole)).translation().z();
-  const double zr = kin::frame_placement(model, data, model.frame_id(right_sole)).translation().z();
-  q[2] -= 0.5 * (zl + zr);
-}
+HTAMP_DECL void stand_on_floor(const kin::Model& model, VectorX& q, std::string_view left_sole, std::string_view right_sole);
 
 }  // namespace htamp::robots::detail
+
+#if HTAMP_HEADER_ONLY
+#include "htamp/robots/detail/posture.ipp"
+#endif

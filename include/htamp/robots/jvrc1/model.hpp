@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "htamp/config.hpp"
 #include "htamp/core/types.hpp"
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/model.hpp"
@@ -38,20 +39,11 @@ inline constexpr std::array<std::string_view, 3> torso_joints{"WAIST_Y", "WAIST_
 inline constexpr std::array<std::string_view, 3> neck_joints{"NECK_Y", "NECK_R", "NECK_P"};
 
 /// The sole frames (rsdf/*_ANKLE_P_S.rsdf): the centre of the sole rectangle in the ankle-pitch link.
-inline Isometry3 ankle_T_sole() {
-  Isometry3 T = Isometry3::Identity();
-  T.translation() = Vector3(0.030310330912470818, -0.001216750591993332, -0.10773589462041855);
-  return T;
-}
+HTAMP_DECL Isometry3 ankle_T_sole();
 /// The gripper surfaces (rsdf/r_wrist.rsdf, rsdf/l_wrist.rsdf) in the wrist-yaw link (r_wrist and
 /// l_wrist sit at its origin): 9.5 cm down the hand, rolled 3.14 rad (as the file says) so that the
 /// frame's z points out along the fingers and its y across the jaw.
-inline Isometry3 wrist_T_gripper(Side s) {
-  Isometry3 T = Isometry3::Identity();
-  T.linear() = Eigen::AngleAxisd(3.14, Vector3::UnitX()).toRotationMatrix();
-  T.translation() = Vector3(0, s == Side::left ? -0.0085 : 0.0085, -0.095);
-  return T;
-}
+HTAMP_DECL Isometry3 wrist_T_gripper(Side s);
 
 using robots::detail::data_dir;
 using robots::detail::set_joints;
@@ -62,52 +54,21 @@ inline std::string hull_dir() { return data_dir() + "/robots/jvrc1/convex"; }
 /// Checks that a model loaded from `path` has what the JVRC-1 planners name: the limb, torso and
 /// neck joints, the pelvis, waist, ankle and wrist links. Throws kin::UrdfError naming the file and
 /// the first joint or link that is missing.
-inline void require_jvrc1_structure(const kin::Model& model, const std::string& path) {
-  const auto joints = [&](const auto& names) {
-    for (const std::string_view n : names)
-      if (!model.has_joint(n)) throw kin::UrdfError(path + ": joint '" + std::string(n) + "': missing (a JVRC-1 model needs it)");
-  };
-  joints(left_leg_joints);
-  joints(right_leg_joints);
-  joints(left_arm_joints);
-  joints(right_arm_joints);
-  joints(torso_joints);
-  joints(neck_joints);
-  for (const std::string_view link : {pelvis_frame, torso_frame, std::string_view("L_ANKLE_P_S"), std::string_view("R_ANKLE_P_S"),
-                                      std::string_view("L_WRIST_Y_S"), std::string_view("R_WRIST_Y_S")})
-    if (!model.has_frame(link)) throw kin::UrdfError(path + ": link '" + std::string(link) + "': missing (a JVRC-1 model needs it)");
-}
+HTAMP_DECL void require_jvrc1_structure(const kin::Model& model, const std::string& path);
 
 /// A JVRC-1 description read from `path`, with a floating base (root link base_link = PELVIS_S)
 /// and the sole and gripper frames. Throws kin::UrdfError naming the file and what is wrong.
-inline kin::Model load_model_from(const std::string& path, kin::RootJoint root = kin::RootJoint::Floating) {
-  kin::Model m = kin::load_urdf(path, root);
-  require_jvrc1_structure(m, path);
-  kin::ModelBuilder b(std::move(m));
-  const kin::Model& c = b.current();
-  b.add_frame_relative(std::string(left_sole_frame), c.frame_id("L_ANKLE_P_S"), ankle_T_sole());
-  b.add_frame_relative(std::string(right_sole_frame), c.frame_id("R_ANKLE_P_S"), ankle_T_sole());
-  b.add_frame_relative(std::string(left_hand_frame), c.frame_id("L_WRIST_Y_S"), wrist_T_gripper(Side::left));
-  b.add_frame_relative(std::string(right_hand_frame), c.frame_id("R_WRIST_Y_S"), wrist_T_gripper(Side::right));
-  return b.build();
-}
-inline kin::Model load_model(kin::RootJoint root = kin::RootJoint::Floating) { return load_model_from(urdf_path(), root); }
+HTAMP_DECL kin::Model load_model_from(const std::string& path, kin::RootJoint root = kin::RootJoint::Floating);
+HTAMP_DECL kin::Model load_model(kin::RootJoint root = kin::RootJoint::Floating);
 
 /// The walk-ready posture: legs crouched (hip pitch -0.35, knee 0.75, the ankle pitch that levels
 /// the sole), arms hanging a little out from the hips (shoulder roll 0.15 rad, elbows bent 0.35 rad)
 /// so that the hands, or a held block, clear the thighs; the pelvis above the origin at the height
 /// that puts both soles on z = 0. Needs a floating base.
-inline VectorX walk_ready(const kin::Model& model) {
-  HTAMP_CHECK(model.has_floating_base(), "jvrc1::walk_ready needs a floating-base model");
-  VectorX q = kin::neutral(model);
-  // With the knee and ankle x offsets the shank is not along the knee-ankle line: the ankle pitch
-  // that levels the sole is -(hip + knee), since all three pitch axes are parallel.
-  set_joints<6>(model, q, left_leg_joints, {-0.35, 0, 0, 0.75, 0, -0.40});
-  set_joints<6>(model, q, right_leg_joints, {-0.35, 0, 0, 0.75, 0, -0.40});
-  set_joints<7>(model, q, left_arm_joints, {0, 0.15, 0, -0.35, 0, 0, 0});
-  set_joints<7>(model, q, right_arm_joints, {0, -0.15, 0, -0.35, 0, 0, 0});
-  robots::detail::stand_on_floor(model, q, left_sole_frame, right_sole_frame);
-  return q;
-}
+HTAMP_DECL VectorX walk_ready(const kin::Model& model);
 
 }  // namespace htamp::jvrc1
+
+#if HTAMP_HEADER_ONLY
+#include "htamp/robots/jvrc1/model.ipp"
+#endif

@@ -13,6 +13,7 @@
 #include "htamp/collision/qhull_file.hpp"
 #include "htamp/collision/robot_geometry.hpp"
 #include "htamp/collision/urdf.hpp"
+#include "htamp/config.hpp"
 #include "htamp/constraints/support_polygon.hpp"
 #include "htamp/constraints/tsr_factories.hpp"
 #include "htamp/humanoid/concepts.hpp"
@@ -46,23 +47,7 @@ inline constexpr double side_grasp_band = 0.0;
 /// its centre, side_grasp_band), in the two rolls of the gripper about the fingers; and top
 /// grasps (the fingers down, the box's top 1 cm beyond the gripper surface, so the fingertips reach
 /// 5.5 cm down its sides; any yaw).
-inline humanoid::GraspRegions box_grasp_regions(const Vector3& size) {
-  humanoid::GraspRegions out;
-  const Vector3 z = Vector3::UnitX();  // the fingers' direction at yaw 0, into the box
-  for (const double s : {1.0, -1.0}) {
-    const Vector3 y = s * Vector3::UnitY();
-    Isometry3 box_T_hand = Isometry3::Identity();
-    box_T_hand.linear() << y.cross(z), y, z;
-    box_T_hand.translation() = -grip_depth * z;
-    out.push_back({"side", constraints::box_side_grasp_tsr(box_T_hand, 0.0, side_grasp_band)});
-  }
-  const Vector3 x = Vector3::UnitX(), down = -Vector3::UnitZ();  // fingers down
-  Isometry3 box_T_hand = Isometry3::Identity();
-  box_T_hand.linear() << x, down.cross(x), down;
-  box_T_hand.translation() = Vector3(0, 0, 0.5 * size.z() + 0.01);
-  out.push_back({"top", constraints::box_top_grasp_tsr(box_T_hand)});
-  return out;
-}
+HTAMP_DECL humanoid::GraspRegions box_grasp_regions(const Vector3& size);
 
 /// The gripper frame's axes: the fingers point along +z; in a side grasp the hands' seeds keep x
 /// up (right) or down (left), the thumbs toward the body; in a top grasp the robot faces along x.
@@ -72,13 +57,7 @@ inline humanoid::HandLayout hand_layout(Side s) {
 
 /// The gripper pose that presses a button at `world_p` downward, fingers down, facing `yaw`: the
 /// gripper surface at the point, the open fingers straddling it.
-inline Isometry3 press_pose(const Vector3& world_p, double yaw) {
-  Isometry3 T = Isometry3::Identity();
-  const Vector3 x(std::cos(yaw), std::sin(yaw), 0), z(0, 0, -1);
-  T.linear() << x, z.cross(x), z;
-  T.translation() = world_p + Vector3(0, 0, 0.005);
-  return T;
-}
+HTAMP_DECL Isometry3 press_pose(const Vector3& world_p, double yaw);
 
 /// The JVRC-1's step limits: its stance width is twice the 0.096 m hip offset; steps as short as
 /// the DRC-HUBO's keep the walking volume shallow; the 0.08 m wide soles keep a 1 cm gap when the
@@ -112,19 +91,7 @@ inline constexpr double walking_height = 1.8;
 /// The links' collision geometry: each mesh of the URDF replaced by its convex hull
 /// (`<hull_dir>/<mesh name>-ch.txt`, placed by the <collision> origin); adjacent bodies allowed to
 /// touch, and the pairs that touch at walk-ready (joint housings) allowed.
-inline collision::RobotGeometry load_geometry(const std::string& urdf, const kin::Model& m, const VectorX& walk_ready_q) {
-  const std::string dir = hull_dir();
-  collision::RobotGeometry g = collision::load_robot_geometry(urdf, m, nullptr, [&dir](const std::string& mesh) {
-    const auto slash = mesh.find_last_of('/');
-    std::string stem = mesh.substr(slash == std::string::npos ? 0 : slash + 1);
-    stem = stem.substr(0, stem.find_last_of('.'));
-    return collision::Shape(collision::read_qhull_hull(dir + "/" + stem + "-ch.txt"));
-  });
-  kin::Data d(m);
-  kin::forward_kinematics(m, d, walk_ready_q);
-  collision::allow_pairs_colliding_at(g, d.world_T_frame);
-  return g;
-}
+HTAMP_DECL collision::RobotGeometry load_geometry(const std::string& urdf, const kin::Model& m, const VectorX& walk_ready_q);
 
 /// Everything the planners need of the JVRC-1. Build once (loads the URDF and the hulls, generates
 /// seeds); immutable afterwards. `Robot(path)` reads a variant of the model and throws
@@ -145,15 +112,7 @@ struct Robot {
   ik::SeedStore seeds;                    // h6
 
   Robot() : Robot(urdf_path()) {}
-  explicit Robot(const std::string& urdf) : model(load_model_from(urdf)) {
-    try {
-      build(urdf);
-    } catch (const kin::UrdfError&) {
-      throw;
-    } catch (const Error& e) {
-      throw kin::UrdfError(urdf + ": not usable as a JVRC-1: " + e.what());
-    }
-  }
+  explicit Robot(const std::string& urdf);
 
   static std::string_view name() { return "jvrc1"; }                                    // h10
   Index sole_frame(Side s) const { return s == Side::left ? l_sole : r_sole; }           // w4
@@ -177,62 +136,19 @@ struct Robot {
  private:
   robots::detail::BipedStance stance_;
 
-  void build(const std::string& urdf) {
-    const auto& m = model;
-    l_sole = m.frame_id(left_sole_frame);
-    r_sole = m.frame_id(right_sole_frame);
-    l_hand = m.frame_id(left_hand_frame);
-    r_hand = m.frame_id(right_hand_frame);
-    pelvis = m.frame_id(pelvis_frame);
-    torso = m.frame_id(torso_frame);
-    left_leg = std::make_unique<LegIk>(ik::limb_chain_from_model(m, pelvis_frame, left_leg_joints, left_sole_frame));
-    right_leg = std::make_unique<LegIk>(ik::limb_chain_from_model(m, pelvis_frame, right_leg_joints, right_sole_frame));
-    left_arm = std::make_unique<ArmIk>(ik::limb_chain_from_model(m, torso_frame, left_arm_joints, left_hand_frame));
-    right_arm = std::make_unique<ArmIk>(ik::limb_chain_from_model(m, torso_frame, right_arm_joints, right_hand_frame));
-    limbs.legs = {{left_leg.get(), pelvis, l_sole}, {right_leg.get(), pelvis, r_sole}};
-    limbs.arms = {{left_arm.get(), torso, l_hand}, {right_arm.get(), torso, r_hand}};
-    const constraints::SoleRectangle rect = sole_rectangle(Side::left);
-    stance_ = robots::detail::BipedStance::from_posture(m, walk_ready(m), l_sole, r_sole, {rect, rect});
-    walk_ready_q = stance_.walk_ready_q;
-    geometry = load_geometry(urdf, m, walk_ready_q);
-    make_seeds();
-  }
+  void build(const std::string& urdf);
 
   // Seeds like the paper's Fig. 5: for each hand, side grasps (fingers forward, the jaw closing
   // horizontally) and top grasps (fingers down) at table heights 0.6 to 1.1 m, solved once from
   // walk-ready by Algorithm 1.
-  void make_seeds() {
-    std::vector<ik::GraspSeedSpec> specs;
-    for (const Side s : {Side::left, Side::right}) {
-      const double y = s == Side::left ? 0.22 : -0.22;
-      const std::string hand = s == Side::left ? "left" : "right";
-      const humanoid::HandLayout layout = hand_layout(s);
-      for (int k = 0; k <= 5; ++k) {
-        const double z = 1.1 - 0.1 * k;
-        const std::string h = std::to_string(static_cast<int>(std::lround(z * 100)));
-        Isometry3 side = Isometry3::Identity();
-        // Fingers forward, the seed's up axis (layout.side_up) up.
-        const Vector3 fz = Vector3::UnitX(), up = Vector3::UnitZ();
-        const Vector3 fx = layout.side_up.x() > 0 ? up : Vector3(-up);
-        side.linear() << fx, fz.cross(fx), fz;
-        for (const double reach : {0.60, 0.52, 0.42}) {
-          side.translation() = Vector3(reach, y, z);
-          specs.push_back({hand + "_side_" + h + "_" + std::to_string(static_cast<int>(reach * 100)), std::string(palm_name(s)), side});
-        }
-        for (const double reach : {0.58, 0.50, 0.40}) {
-          const Isometry3 top = press_pose(Vector3(reach, y, z - 0.005), 0.0);
-          specs.push_back({hand + "_top_" + h + "_" + std::to_string(static_cast<int>(reach * 100)), std::string(palm_name(s)), top});
-        }
-      }
-    }
-    ik::WholeBodyIkData<kin::Model> d(model);
-    seeds = ik::make_grasp_seeds(model, limbs, fixed_feet(Pose2{}), pelvis, walk_ready_q, specs, d);
-    seeds.add({"left_walk_ready", std::string(left_hand_frame), walk_ready_q});
-    seeds.add({"right_walk_ready", std::string(right_hand_frame), walk_ready_q});
-  }
+  void make_seeds();
 };
 
 static_assert(walking::walking_robot<Robot>);
 static_assert(humanoid::humanoid_robot<Robot>);
 
 }  // namespace htamp::jvrc1
+
+#if HTAMP_HEADER_ONLY
+#include "htamp/robots/jvrc1/robot.ipp"
+#endif
