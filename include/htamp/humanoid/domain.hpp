@@ -226,34 +226,41 @@ class HumanoidDomain {
    private:
     using R = task::SampleResult<Value>;
 
-    // Move(q0 -> q) with the hand empty, or, when q is the stance of a place, MoveHolding with
-    // that place's grasp (each stance belongs to one manipulation: a walk holding anything else
-    // leads nowhere an action can follow). A failed route is retried twice with new seeds.
+    // Move(q0 -> q) with the hand empty or MoveHolding with a place's grasp: only the walks that
+    // an action at q can follow and that can start at q0. At q, a Place follows a walk holding
+    // its grasp; a Pick (also a place's reversed twin, which shares the place's stance) or a
+    // press follows an empty-handed one. The hand can hold at q0 only where a Pick or Place
+    // stands, never at the start or a press: a MoveHolding from there is applicable in no state,
+    // and a state at such a fresh stance spent its whole sampler budget on them and was left a
+    // relaxed dead end (JVRC-1 puzzle). A failed route is retried twice with new seeds.
     R next_move(task::SampleContext& ctx) {
       if (stance_from == stance_to) return R::exhausted();
       const Records& rec = geo_->records();
       if (!classified_) {
         classified_ = true;
-        for (const Manipulation& m : rec.manipulations)
-          if (m.type == Manipulation::Type::Place && m.stance == stance_to) holding_grasps_.push_back(m.grasp);
-      }
-      if (holding_grasps_.empty()) {
-        if (!empty_tried_) {
-          empty_tried_ = true;
-          if (auto route = geo_->sample_route(stance_from, stance_to, false, 0, ctx))
-            return R::produced(move_template, {Value::stance(stance_from), Value::stance(stance_to), Value::route(*route)});
-          if (retries_++ < 2) empty_tried_ = false;
-          return R::failed();
+        bool may_hold_at_from = false, empty_at_to = false;
+        std::vector<std::size_t> place_grasps;
+        for (const Manipulation& m : rec.manipulations) {
+          const bool holds = m.type == Manipulation::Type::Pick || m.type == Manipulation::Type::Place;
+          if (m.stance == stance_from && holds) may_hold_at_from = true;
+          if (m.stance != stance_to) continue;
+          if (m.type == Manipulation::Type::Place) place_grasps.push_back(m.grasp);
+          else empty_at_to = true;
         }
-        return R::exhausted();
+        if (may_hold_at_from) walks_ = place_grasps;
+        if (place_grasps.empty() || empty_at_to) walks_.push_back(npos);  // the start, a pick, a press
       }
-      while (next_grasp_ < holding_grasps_.size()) {
-        const std::size_t gr = holding_grasps_[next_grasp_++];
-        if (auto route = geo_->sample_route(stance_from, stance_to, true, gr, ctx))
+      while (next_walk_ < walks_.size()) {
+        const std::size_t gr = walks_[next_walk_++];
+        const bool holding = gr != npos;
+        if (auto route = geo_->sample_route(stance_from, stance_to, holding, holding ? gr : 0, ctx)) {
+          if (!holding)
+            return R::produced(move_template, {Value::stance(stance_from), Value::stance(stance_to), Value::route(*route)});
           return R::produced(move_holding_template,
                              {Value::stance(stance_from), Value::stance(stance_to),
                               Value::object(rec.grasps[gr].object), Value::grasp(gr), Value::route(*route)});
-        if (retries_++ < 2) --next_grasp_;
+        }
+        if (retries_++ < 2) --next_walk_;
         return R::failed();
       }
       return R::exhausted();
@@ -292,19 +299,25 @@ class HumanoidDomain {
       if (presses.empty()) return R::exhausted();
       const auto [k, down] = presses[next_press_++ % presses.size()];
       const auto type = down ? Manipulation::Type::PressDown : Manipulation::Type::PressRelease;
-      if (auto m = geo_->sample_manipulation(type, k, 0, 0, ctx))
+      if (auto m = geo_->sample_manipulation(type, k, 0, 0, ctx)) {
+        // The switch happens somewhere along the motion, so a field the press turns on must
+        // clear all of it (the validator's rule); a field on before is its condition.
+        const std::vector<std::size_t>& hit = geo_->records().manipulations[*m].fields_hit;
+        for (const auto& [field, enabled] : geo_->fields_set_by(k, down))
+          if (enabled && std::find(hit.begin(), hit.end(), field) != hit.end()) return R::failed();
         return R::produced(down ? press_down_template : press_release_template,
                            {Value::stance(geo_->records().manipulations[*m].stance), Value::button(k),
                             Value::manipulation(*m)});
+      }
       return R::failed();
     }
 
     Geometry* geo_;
     Kind kind_;
-    bool empty_tried_ = false, classified_ = false;
-    std::vector<std::size_t> holding_grasps_;
+    bool classified_ = false;
+    std::vector<std::size_t> walks_;  // Move: the grasp of each walk to sample, npos for empty-handed
     int retries_ = 0;
-    std::size_t next_grasp_ = 0, next_press_ = 0;
+    std::size_t next_walk_ = 0, next_press_ = 0;
   };
 
   Sampler make_sampler(const task::ConditionSpec<Value>& c, const std::optional<Value>* given) const {

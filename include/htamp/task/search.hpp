@@ -181,10 +181,11 @@ class HbfSearch {
     std::size_t calls = 0;
     RelaxedResult r = relax(s);
 
-    // One round over `focus`: least-called samplers first, then nearest the goal (rotated among
-    // equals for fairness across evaluations), so that samplers that never run dry (poses in a
-    // region) do not starve new conditions. True if the graph grew.
-    using Focus = std::vector<std::pair<std::pair<std::size_t, std::uint32_t>, SamplerId>>;  // ((calls, depth), sampler)
+    // One round over `focus`: least-called samplers first, then (while the goal is unreachable)
+    // those of a frontier condition, then nearest the goal (rotated among equals for fairness
+    // across evaluations), so that samplers that never run dry (poses in a region) do not starve
+    // new conditions. True if the graph grew.
+    using Focus = std::vector<std::pair<std::tuple<std::size_t, int, std::uint32_t>, SamplerId>>;  // ((calls, off frontier, depth), sampler)
     auto sample_round = [&](Focus& focus, bool& out_of_budget) {
       bool grew = false;
       if (focus.empty()) return false;
@@ -207,15 +208,35 @@ class HbfSearch {
       return grew;
     };
     // The samplers of s for a set of conditions; only_fresh skips samplers called before.
+    // only_unreached (the goal is relaxed-unreachable from s): the conditions not reached, those
+    // of the frontier first: the last unreached condition of a graph action (or of the goal), so
+    // that reaching it extends what s reaches. In a state at a fresh stance every walk from it is
+    // unreached; nearest the goal first, its budget went to walks no reached action leads to.
     auto samplers_of = [&](bool all, bool only_unreached, bool only_fresh) {
       Focus focus;
       const std::size_t nc = graph_.conditions().size();
-      std::vector<char> seen(nc, 0);
+      std::vector<char> seen(nc, 0), frontier;
+      if (only_unreached) {
+        frontier.assign(nc, 0);
+        auto mark_last_unreached = [&](const std::vector<CondId>& cons) {
+          CondId last = no_id;
+          for (CondId c : cons) {
+            if (r.cond_reached[c]) continue;
+            if (last != no_id) return;  // two or more unreached
+            last = c;
+          }
+          if (last != no_id) frontier[last] = 1;
+        };
+        mark_last_unreached(graph_.goal());
+        for (ActionId a = 0; a < graph_.actions().size(); ++a) mark_last_unreached(graph_.action_conditions(a));
+      }
       auto consider = [&](CondId c) {
         if (seen[c]) return;
         seen[c] = 1;
         const SamplerId id = graph_.sampler_for(c, s);
-        if (!graph_.exhausted(id) && (!only_fresh || graph_.calls(id) == 0)) focus.push_back({{graph_.calls(id), graph_.depth(c)}, id});
+        const int off_frontier = !frontier.empty() && !frontier[c];
+        if (!graph_.exhausted(id) && (!only_fresh || graph_.calls(id) == 0))
+          focus.push_back({{graph_.calls(id), off_frontier, graph_.depth(c)}, id});
       };
       if (all || only_unreached) {
         for (CondId c = 0; c < nc; ++c)
