@@ -232,7 +232,7 @@ class HumanoidDomain {
     // press follows an empty-handed one. The hand can hold at q0 only where a Pick or Place
     // stands, never at the start or a press: a MoveHolding from there is applicable in no state,
     // and a state at such a fresh stance spent its whole sampler budget on them and was left a
-    // relaxed dead end (JVRC-1 puzzle). A failed route is retried twice with new seeds.
+    // relaxed dead end. A failed route is retried twice with new seeds.
     R next_move(task::SampleContext& ctx) {
       if (stance_from == stance_to) return R::exhausted();
       const Records& rec = geo_->records();
