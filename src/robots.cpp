@@ -1,7 +1,9 @@
-// The bundled robots' HTAMP_DECL functions (loading their models and link geometry, building each
-// Robot, generating its seeds with Algorithm 1, loading a robot by name), compiled once when
-// HTAMP_SEPARATE_COMPILATION is defined (config.hpp). Both robots in one unit: they instantiate
-// the same IK and include the same headers.
+// The HTAMP_DECL functions of the folders below io/ (config.hpp: compiled once when
+// HTAMP_SEPARATE_COMPILATION is defined): the bundled robots (loading their models and link
+// geometry, building each Robot, generating its seeds with Algorithm 1, loading a robot by name)
+// and what they are built from (kinematics/, collision/, ik/, with their URDF loading). One unit:
+// each unit of src/ pays for the headers it includes before its own code, and the robots include
+// all of these.
 #include "htamp/robots/bundled.ipp"
 #include "htamp/robots/detail/biped_stance.ipp"
 #include "htamp/robots/detail/posture.ipp"
@@ -9,3 +11,11 @@
 #include "htamp/robots/drchubo/robot.ipp"
 #include "htamp/robots/jvrc1/model.ipp"
 #include "htamp/robots/jvrc1/robot.ipp"
+#include "htamp/collision/convex.ipp"
+#include "htamp/collision/qhull_file.ipp"
+#include "htamp/collision/robot_geometry.ipp"
+#include "htamp/collision/urdf.ipp"
+#include "htamp/ik/dls_hierarchy.ipp"
+#include "htamp/ik/limb/chain_urdf.ipp"
+#include "htamp/kinematics/model.ipp"
+#include "htamp/kinematics/urdf.ipp"
