@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Every header of the htamp::core component (cmake/sources.cmake's list, read from the installed
+"""Every header (and .ipp) of the htamp::core component (cmake/sources.cmake's list, read from the installed
 tree's htamp-core-targets.cmake) compiled on its own with -M: the files it includes must all be
 htamp::core headers, Eigen's or the standard library's (the compiler's and libc's). Prints one line
 per header that reaches further, naming the file it reached, and exits 1 if any does."""
@@ -7,7 +7,8 @@ import pathlib, re, subprocess, sys
 
 cxx, prefix = sys.argv[1], pathlib.Path(sys.argv[2])
 targets = (prefix / "share/cmake/htamp/htamp-core-targets.cmake").read_text()
-headers = sorted(set(re.findall(r'\$\{_IMPORT_PREFIX\}/(include/htamp/[^";]+\.hpp)', targets)))
+# The headers and the .ipp files of their HTAMP_DECL definitions (the header includes its .ipp).
+headers = sorted(set(re.findall(r'\$\{_IMPORT_PREFIX\}/(include/htamp/[^";]+\.(?:hpp|ipp))', targets)))
 if not headers:
     sys.exit("core_header_deps: no headers listed in htamp-core-targets.cmake")
 core = {str(prefix / h) for h in headers}
