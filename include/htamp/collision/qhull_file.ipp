@@ -1,7 +1,7 @@
 #pragma once
 // The definitions of collision/qhull_file.hpp's HTAMP_DECL functions (config.hpp: inline through
 // the
-// header, or compiled once by src/collision.cpp).
+// header, or compiled once by src/robots.cpp).
 #include "htamp/collision/qhull_file.hpp"
 
 #include <fstream>

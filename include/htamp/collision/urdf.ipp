@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of collision/urdf.hpp's HTAMP_DECL functions (config.hpp: inline through the
-// header, or compiled once by src/collision.cpp).
+// header, or compiled once by src/robots.cpp).
 #include "htamp/collision/urdf.hpp"
 
 #include <fstream>

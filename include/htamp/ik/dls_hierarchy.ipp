@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of ik/dls_hierarchy.hpp's HTAMP_DECL functions (config.hpp: inline through the
-// header, or compiled once by src/ik.cpp).
+// header, or compiled once by src/robots.cpp).
 #include "htamp/ik/dls_hierarchy.hpp"
 
 namespace htamp::ik {

@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of io/svg.hpp's HTAMP_DECL functions (config.hpp: inline through the
-// header, or compiled once by src/).
+// header, or compiled once by src/io.cpp).
 #include "htamp/io/svg.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of kinematics/model.hpp's HTAMP_DECL functions (config.hpp: inline through the
-// header, or compiled once by src/kinematics.cpp).
+// header, or compiled once by src/robots.cpp).
 #include "htamp/kinematics/model.hpp"
 
 namespace htamp::kin {

@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of kinematics/urdf.hpp's HTAMP_DECL functions (config.hpp: inline through the
-// header, or compiled once by src/kinematics.cpp), and the urdfdom walk they use.
+// header, or compiled once by src/robots.cpp), and the urdfdom walk they use.
 #include "htamp/kinematics/urdf.hpp"
 
 #include <console_bridge/console.h>

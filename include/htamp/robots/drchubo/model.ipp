@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of robots/drchubo/model.hpp's HTAMP_DECL functions (config.hpp: inline through
-// the header, or compiled once by src/drchubo.cpp).
+// the header, or compiled once by src/robots.cpp).
 #include "htamp/robots/drchubo/model.hpp"
 
 namespace htamp::drchubo {

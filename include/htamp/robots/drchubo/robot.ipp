@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of robots/drchubo/robot.hpp's HTAMP_DECL functions (config.hpp: inline through
-// the header, or compiled once by src/drchubo.cpp).
+// the header, or compiled once by src/robots.cpp).
 #include "htamp/robots/drchubo/robot.hpp"
 
 namespace htamp::drchubo {

@@ -1,6 +1,6 @@
 #pragma once
 // The definitions of robots/jvrc1/robot.hpp's HTAMP_DECL functions (config.hpp: inline through the
-// header, or compiled once by src/jvrc1.cpp).
+// header, or compiled once by src/robots.cpp).
 #include "htamp/robots/jvrc1/robot.hpp"
 
 namespace htamp::jvrc1 {
