@@ -8,8 +8,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "htamp/config.hpp"
 #include "htamp/core/types.hpp"
 #include "htamp/ik/seed_store.hpp"

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 namespace htamp::io {
 
 HTAMP_DECL std::string seeds_to_json(const ik::SeedStore& store) {
