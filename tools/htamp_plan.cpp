@@ -213,6 +213,10 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
               static_cast<unsigned long long>(c.ik_calls), static_cast<unsigned long long>(c.ik_failures),
               static_cast<unsigned long long>(c.approach_failures), static_cast<unsigned long long>(c.standing_failures),
               static_cast<unsigned long long>(c.route_calls), static_cast<unsigned long long>(c.route_failures));
+  if (outcome.loop_steps_dropped)
+    std::printf("  shortened: %zu steps of the search's plan dropped (stance loops, humanoid/shorten.hpp)\n", outcome.loop_steps_dropped);
+  else if (!outcome.shortening_failure.empty())
+    std::printf("  not shortened: %s\n", outcome.shortening_failure.c_str());
   if (plan.solved)
     for (std::size_t i = 0; i < plan.actions.size(); ++i)
       std::printf("  %2zu %s\n", i, std::string(htamp::io::action_type(plan.actions[i])).c_str());

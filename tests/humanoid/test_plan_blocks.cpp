@@ -3,6 +3,7 @@
 #include <variant>
 
 #include <atomic>
+#include <cmath>
 
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/backends/primitive/backend.hpp"
@@ -107,4 +108,45 @@ TEST_CASE("blocks: planned in the primitive backend and in FCL's own narrow phas
   const backends::FclBackend fastest({backends::FclPairPolicy::Fastest, &fastest_calls});
   REQUIRE(humanoid::plan_scenario<backends::FclBackend>(robot, sc, options, fastest).solved());
   CHECK(fastest_calls.load() == 0);
+}
+
+// Seed 3's search puts blue_2 down and picks it up again with the same grasp, only walking in
+// between (a loop but for where the robot stands). The planner drops such stretches for one walk
+// (humanoid/shorten.hpp): the plan it returns passes the validator and has no stretch that leaves
+// the world, the hand and the grasp as they were.
+TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp is dropped", "[humanoid][plan]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  humanoid::PlannerOptions options;
+  options.seed = 3;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
+  INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);
+  REQUIRE(out.solved());
+  CHECK(out.loop_steps_dropped > 0);
+  CHECK(out.shortening_failure.empty());
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, out.plan);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
+  CHECK(report.valid());
+
+  const auto near = [](const Pose2& a, const Pose2& b) {
+    return std::abs(a.x - b.x) < 1e-9 && std::abs(a.y - b.y) < 1e-9 && std::abs(a.yaw - b.yaw) < 1e-9;
+  };
+  const auto same_but_robot = [&](const io::WorldState& a, const io::WorldState& b) {
+    if (a.held != b.held || a.buttons != b.buttons || a.force_fields != b.force_fields) return false;
+    if (a.held && !near(a.base_T_held, b.base_T_held)) return false;
+    for (const auto& [name, pa] : a.objects) {
+      if (a.held && name == *a.held) continue;  // carried: its world pose follows the robot
+      const io::ObjectPlacement& pb = b.objects.at(name);
+      if (pa.on != pb.on || !near(pa.pose, pb.pose) || std::abs(pa.z - pb.z) > 1e-9) return false;
+    }
+    return true;
+  };
+  const std::vector<io::WorldState> states = io::states_along(sc, out.plan);
+  for (std::size_t i = 0; i < states.size(); ++i)
+    for (std::size_t j = i + 2; j < states.size(); ++j) {
+      bool only_walks = true;
+      for (std::size_t k = i; k < j; ++k) only_walks = only_walks && io::route_of(out.plan.actions[k]) != nullptr;
+      INFO("actions " << i << " to " << j - 1);
+      CHECK((only_walks || !same_but_robot(states[i], states[j])));
+    }
 }

@@ -4,11 +4,9 @@
 // limb solvers, the standing and route planners, Eigen, FCL), which a unit per robot compiled twice:
 // with GCC 12 both robots' planners take 33.3 s in one unit, the JVRC-1's alone 34.9 s
 // (docs/testing.md: build times).
-#include "htamp/backends/fcl/backend.hpp"
-#include "htamp/humanoid/planner.hpp"
-#include "htamp/robots/drchubo/robot.hpp"
-#include "htamp/robots/jvrc1/robot.hpp"
-#include "programs.hpp"
+// instances.hpp's declarations keep the validator (which the planner calls on a shortened plan)
+// out of this unit: validate_fcl.cpp instantiates it.
+#include "instances.hpp"
 
 namespace htamp::humanoid {
 

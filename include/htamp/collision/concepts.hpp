@@ -91,10 +91,14 @@ concept distance_collision_backend =
 /// The full state check of a robot configuration: robot vs world, robot vs itself, and the held
 /// object vs world and robot. Cheapest first is not knowable here; world first, since it is the
 /// usual failure.
+/// A backend may offer the same check as one member (e.g. placing each link once); it is used then.
 template <collision_backend B>
 bool robot_in_collision(const B& backend, std::span<const Isometry3> world_T_frame,
                         std::span<const ObjectId> ignore = {}) {
-  return backend.robot_hits_world(world_T_frame, ignore) ||
+  if constexpr (requires { { backend.robot_in_collision(world_T_frame, ignore) } -> std::same_as<bool>; })
+    return backend.robot_in_collision(world_T_frame, ignore);
+  else
+    return backend.robot_hits_world(world_T_frame, ignore) ||
          backend.robot_hits_self(world_T_frame) ||
          backend.held_hits_world(world_T_frame, ignore) || backend.held_hits_robot(world_T_frame);
 }

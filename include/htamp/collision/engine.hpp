@@ -129,6 +129,30 @@ class ShapeEngine {
     return false;
   }
 
+  /// robot_in_collision (concepts.hpp) with each link placed once for the world, self and held
+  /// checks together: the full state check is the standing planner's inner loop.
+  bool robot_in_collision(std::span<const Isometry3> world_T_frame,
+                          std::span<const ObjectId> ignore = {}) const {
+    constexpr std::size_t kStack = 64;
+    if (links_.size() > kStack)
+      return robot_hits_world(world_T_frame, ignore) || robot_hits_self(world_T_frame) ||
+             held_hits_world(world_T_frame, ignore) || held_hits_robot(world_T_frame);
+    check_frames(world_T_frame);
+    std::array<PlacedShape, kStack> placed;
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      placed[i] = place_link(links_[i], world_T_frame);
+      if (placed_hits_world(placed[i], ignore)) return true;
+    }
+    for (const auto& [i, j] : self_pairs_)
+      if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j])) return true;
+    if (!held_) return false;
+    const PlacedShape h = place_held(world_T_frame);
+    if (placed_hits_world(h, ignore)) return true;
+    for (std::size_t i = 0; i < links_.size(); ++i)
+      if (!held_skip_[i] && overlaps(h.aabb, placed[i].aabb) && narrow_.intersect(h, placed[i])) return true;
+    return false;
+  }
+
   bool held_hits_world(std::span<const Isometry3> world_T_frame,
                        std::span<const ObjectId> ignore = {}) const {
     if (!held_) return false;

@@ -106,6 +106,10 @@ struct PlanOutcome {
   io::Plan plan;
   task::HbfStats search;
   SamplerCounters counters;
+  /// Steps of the search's plan that a walk replaced (humanoid/shorten.hpp), 0 when none did or
+  /// when the shortened plan was not used; then `shortening_failure` says why, if one was tried.
+  std::size_t loop_steps_dropped = 0;
+  std::string shortening_failure;
   bool solved() const { return plan.solved; }
 };
 

@@ -15,6 +15,8 @@
 #include "htamp/humanoid/execution_time.hpp"
 #include "htamp/humanoid/geometry.hpp"
 #include "htamp/humanoid/options.hpp"
+#include "htamp/humanoid/shorten.hpp"
+#include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan.hpp"
 #include "htamp/io/replay.hpp"
 #include "htamp/io/scenario.hpp"
@@ -80,139 +82,165 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     }
   }
 
-  // Walk the plan: the state before each action tells which fields are on (for deferred routes
-  // and footsteps); every action becomes its io::Plan entry.
-  const Records& rec = geo.records();
-  // Which force fields are on in the state before action i.
-  const auto fields_on_before = [&](std::size_t i) {
-    std::vector<bool> on(geo.field_count());
-    for (std::size_t m = 0; m < geo.field_count(); ++m) on[m] = result.states[i][domain.f(m)]->id == 1;
-    return on;
-  };
-  std::vector<std::size_t> first_step;     // per plan action: its first step of the search's plan
-  const auto is_walk = [](task::TemplateId t) { return t == move_template || t == move_holding_template; };
-  for (std::size_t i = 0; i < result.plan.size(); ++i) {
-    const auto& spec = result.plan[i];
-    const std::vector<bool> fields_on = fields_on_before(i);
-    const auto& a = spec.args;
-    // A walk that follows a walk continues it: the robot does not stop between two routes, and
-    // the plan has one walking action where the search took two (the same held object; no press
-    // between them, so the same fields are on).
-    const bool continues = i > 0 && is_walk(spec.template_id) && spec.template_id == result.plan[i - 1].template_id &&
-                           (spec.template_id == move_template || a[3] == result.plan[i - 1].args[3]);
-    if (!continues) first_step.push_back(i);
-    switch (spec.template_id) {
-      case move_template:
-      case move_holding_template: {
-        const bool holding = spec.template_id == move_holding_template;
-        const Route& route = rec.routes[a[holding ? 4 : 2].id];
-        std::vector<Pose2> waypoints = route.waypoints;
-        if (route.deferred) {
-          auto planned = geo.plan_route_now(route.from, route.to, route.holding, route.grasp, fields_on, rng, stop);
-          if (!planned) return fail("infeasible: deferred route of action " + std::to_string(i) + " has no path");
-          waypoints = std::move(*planned);
-        }
-        const Pose2 to = rec.stances[route.to].base;
-        if (continues) {
-          std::visit(
-              [&](auto& w) {
-                if constexpr (requires { w.route; }) {
-                  w.to = to;
-                  w.route = geo.join_routes(w.route, waypoints, holding, route.grasp, fields_on, rng);
-                }
-              },
-              plan.actions.back());
+  // Walk a task plan: the state before each step tells which fields are on (for deferred routes
+  // and footsteps); every step becomes its io::Plan entry. Empty on success, else the failure.
+  const auto build = [&](const TaskPlan& tp) -> std::string {
+    plan.actions.clear();
+    plan.footsteps.clear();
+    const Records& rec = geo.records();
+    // Which force fields are on in the state before step i.
+    const auto fields_on_before = [&](std::size_t i) {
+      std::vector<bool> on(geo.field_count());
+      for (std::size_t m = 0; m < geo.field_count(); ++m) on[m] = tp.states[i][domain.f(m)]->id == 1;
+      return on;
+    };
+    std::vector<std::size_t> first_step;     // per plan action: its first step of the task plan
+    for (std::size_t i = 0; i < tp.steps.size(); ++i) {
+      const auto& spec = tp.steps[i];
+      const std::vector<bool> fields_on = fields_on_before(i);
+      const auto& a = spec.args;
+      // A walk that follows a walk continues it: the robot does not stop between two routes, and
+      // the plan has one walking action where the search took two (the same held object; no press
+      // between them, so the same fields are on).
+      const bool continues = i > 0 && is_walk(spec.template_id) && spec.template_id == tp.steps[i - 1].template_id &&
+                             (spec.template_id == move_template || a[3] == tp.steps[i - 1].args[3]);
+      if (!continues) first_step.push_back(i);
+      switch (spec.template_id) {
+        case move_template:
+        case move_holding_template: {
+          const bool holding = spec.template_id == move_holding_template;
+          const Route& route = rec.routes[a[holding ? 4 : 2].id];
+          std::vector<Pose2> waypoints = route.waypoints;
+          if (route.deferred) {
+            auto planned = geo.plan_route_now(route.from, route.to, route.holding, route.grasp, fields_on, rng, stop);
+            if (!planned) return "infeasible: deferred route of action " + std::to_string(i) + " has no path";
+            waypoints = std::move(*planned);
+          }
+          const Pose2 to = rec.stances[route.to].base;
+          if (continues) {
+            std::visit(
+                [&](auto& w) {
+                  if constexpr (requires { w.route; }) {
+                    w.to = to;
+                    w.route = geo.join_routes(w.route, waypoints, holding, route.grasp, fields_on, rng);
+                  }
+                },
+                plan.actions.back());
+            break;
+          }
+          const Pose2 from = rec.stances[route.from].base;
+          if (holding)
+            plan.actions.push_back(io::MoveHoldingAction{geo.object_name(rec.grasps[route.grasp].object), from, to, std::move(waypoints)});
+          else
+            plan.actions.push_back(io::MoveAction{from, to, std::move(waypoints)});
           break;
         }
-        const Pose2 from = rec.stances[route.from].base;
-        if (holding)
-          plan.actions.push_back(io::MoveHoldingAction{geo.object_name(rec.grasps[route.grasp].object), from, to, std::move(waypoints)});
-        else
-          plan.actions.push_back(io::MoveAction{from, to, std::move(waypoints)});
-        break;
-      }
-      case pick_template:
-      case place_template: {
-        const Manipulation& m = rec.manipulations[a[4].id];
-        const ObjectPose& pose = rec.poses[m.pose];
-        std::vector<io::BodyConfiguration> in = body_configurations(robot.model, m.trajectory, false);
-        std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
-        if (spec.template_id == pick_template) {
-          io::PickAction p;
-          p.object = geo.object_name(m.subject);
-          p.hand = geo.hand();
-          p.stance = rec.stances[m.stance].base;
-          p.hand_pose = pose_array(m.world_T_palm);
-          p.grasp = pose_array(rec.grasps[m.grasp].palm_T_object);
-          p.approach = std::move(in);
-          p.depart = std::move(back);
-          plan.actions.push_back(std::move(p));
-        } else {
-          io::PlaceAction p;
-          p.object = geo.object_name(m.subject);
-          p.table = geo.table_name(pose.table);
-          p.stance = rec.stances[m.stance].base;
-          const Vector3 c = pose.world_T_object.translation();
-          p.object_pose = {c.x(), c.y(), c.z(), pose.yaw};
-          p.approach = std::move(in);
-          p.depart = std::move(back);
-          plan.actions.push_back(std::move(p));
+        case pick_template:
+        case place_template: {
+          const Manipulation& m = rec.manipulations[a[4].id];
+          const ObjectPose& pose = rec.poses[m.pose];
+          std::vector<io::BodyConfiguration> in = body_configurations(robot.model, m.trajectory, false);
+          std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
+          if (spec.template_id == pick_template) {
+            io::PickAction p;
+            p.object = geo.object_name(m.subject);
+            p.hand = geo.hand();
+            p.stance = rec.stances[m.stance].base;
+            p.hand_pose = pose_array(m.world_T_palm);
+            p.grasp = pose_array(rec.grasps[m.grasp].palm_T_object);
+            p.approach = std::move(in);
+            p.depart = std::move(back);
+            plan.actions.push_back(std::move(p));
+          } else {
+            io::PlaceAction p;
+            p.object = geo.object_name(m.subject);
+            p.table = geo.table_name(pose.table);
+            p.stance = rec.stances[m.stance].base;
+            const Vector3 c = pose.world_T_object.translation();
+            p.object_pose = {c.x(), c.y(), c.z(), pose.yaw};
+            p.approach = std::move(in);
+            p.depart = std::move(back);
+            plan.actions.push_back(std::move(p));
+          }
+          break;
         }
-        break;
+        case press_down_template:
+        case press_release_template: {
+          const Manipulation& m = rec.manipulations[a[2].id];
+          std::vector<io::BodyConfiguration> there_and_back = body_configurations(robot.model, m.trajectory, false);
+          std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
+          there_and_back.insert(there_and_back.end(), back.begin() + 1, back.end());
+          if (spec.template_id == press_down_template)
+            plan.actions.push_back(io::PressDownAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
+          else
+            plan.actions.push_back(io::PressReleaseAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
+          break;
+        }
+        default:
+          return "internal: unknown action template";
       }
-      case press_down_template:
-      case press_release_template: {
-        const Manipulation& m = rec.manipulations[a[2].id];
-        std::vector<io::BodyConfiguration> there_and_back = body_configurations(robot.model, m.trajectory, false);
-        std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
-        there_and_back.insert(there_and_back.end(), back.begin() + 1, back.end());
-        if (spec.template_id == press_down_template)
-          plan.actions.push_back(io::PressDownAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
-        else
-          plan.actions.push_back(io::PressReleaseAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
-        break;
-      }
-      default:
-        return fail("internal: unknown action template");
     }
-  }
-  // Each walk of the final plan walked facing where it goes, where that takes fewer steps.
-  for (std::size_t k = 0; k < plan.actions.size(); ++k) {
-    const auto& spec = result.plan[first_step[k]];
-    if (!is_walk(spec.template_id)) continue;
-    const bool holding = spec.template_id == move_holding_template;
-    const Route& route = rec.routes[spec.args[holding ? 4 : 2].id];
-    std::vector<Pose2>& walked = *io::route_of(plan.actions[k]);
-    walked = geo.walk_forward(std::move(walked), holding, route.grasp, fields_on_before(first_step[k]));
-  }
-  plan.stats.planning_time_s = seconds_since(t0);
+    // Each walk of the final plan walked facing where it goes, where that takes fewer steps.
+    for (std::size_t k = 0; k < plan.actions.size(); ++k) {
+      const auto& spec = tp.steps[first_step[k]];
+      if (!is_walk(spec.template_id)) continue;
+      const bool holding = spec.template_id == move_holding_template;
+      const Route& route = rec.routes[spec.args[holding ? 4 : 2].id];
+      std::vector<Pose2>& walked = *io::route_of(plan.actions[k]);
+      walked = geo.walk_forward(std::move(walked), holding, route.grasp, fields_on_before(first_step[k]));
+    }
+    // Footsteps: the paper's post-processing, for the final plan's routes only.
+    const Clock::time_point tf = Clock::now();
+    for (std::size_t i = 0; i < plan.actions.size(); ++i) {
+      const std::vector<Pose2>* route = io::route_of(plan.actions[i]);
+      if (!route || route->size() < 2) continue;
+      const std::vector<bool> fields_on = fields_on_before(first_step[i]);
+      const auto steps = walking::plan_footsteps(*route, geo.footstep_params(),
+                                                 [&](walking::Foot foot, const Pose2& sole) {
+                                                   return geo.footprint_clear(foot, sole, fields_on);
+                                                 });
+      if (!steps.ok()) return "infeasible: footsteps of action " + std::to_string(i) + ": " + steps.failure;
+      for (const auto& s : steps.steps)
+        plan.footsteps.push_back({i, s.foot, s.pose});
+    }
+    plan.stats.footstep_time_s = seconds_since(tf);
 
-  // Footsteps: the paper's post-processing, for the final plan's routes only.
-  const Clock::time_point tf = Clock::now();
-  for (std::size_t i = 0; i < plan.actions.size(); ++i) {
-    const std::vector<Pose2>* route = io::route_of(plan.actions[i]);
-    if (!route || route->size() < 2) continue;
-    const std::vector<bool> fields_on = fields_on_before(first_step[i]);
-    const auto steps = walking::plan_footsteps(*route, geo.footstep_params(),
-                                               [&](walking::Foot foot, const Pose2& sole) {
-                                                 return geo.footprint_clear(foot, sole, fields_on);
-                                               });
-    if (!steps.ok()) return fail("infeasible: footsteps of action " + std::to_string(i) + ": " + steps.failure);
-    for (const auto& s : steps.steps)
-      plan.footsteps.push_back({i, s.foot, s.pose});
-  }
-  plan.stats.footstep_time_s = seconds_since(tf);
+    // The final state, replayed from the actions (io/replay.hpp, as the pictures and the validator
+    // see the plan). A plan of ours that does not replay is an internal error, not bad input.
+    try {
+      io::WorldState end = io::initial_state(scenario);
+      for (std::size_t i = 0; i < plan.actions.size(); ++i) io::apply_action(scenario, end, plan.actions[i], i);
+      if (end.held) return "internal: \"" + *end.held + "\" is still held at the end";
+      plan.final_state = io::final_state_of(end);
+    } catch (const io::InputError& e) {
+      return std::string("internal: the plan does not replay: ") + e.what();
+    }
+    return {};
+  };
 
-  // The final state, replayed from the actions (io/replay.hpp, as the pictures and the validator
-  // see the plan). A plan of ours that does not replay is an internal error, not bad input.
-  try {
-    io::WorldState end = io::initial_state(scenario);
-    for (std::size_t i = 0; i < plan.actions.size(); ++i) io::apply_action(scenario, end, plan.actions[i], i);
-    if (end.held) return fail("internal: \"" + *end.held + "\" is still held at the end");
-    plan.final_state = io::final_state_of(end);
-  } catch (const io::InputError& e) {
-    return fail(std::string("internal: the plan does not replay: ") + e.what());
+  // The search's plan, then the same without its stance loops (humanoid/shorten.hpp), which is
+  // returned when it passes the validator; otherwise the search's plan is.
+  TaskPlan searched{result.plan, result.states};
+  TaskPlan shortened = searched;
+  const std::size_t dropped = drop_stance_loops(geo, domain, shortened, rng, stop);
+  std::string failure;
+  if (dropped > 0) {
+    failure = build(shortened);
+    if constexpr (detail_validate::naming_backend<Backend>) {
+      if (failure.empty()) {
+        plan.solved = true;
+        if (!validate_plan<Backend>(robot, scenario, plan, ValidateOptions{}, prototype).valid())
+          failure = "the shortened plan fails the validator";
+        plan.solved = false;
+      }
+    }
+    out.shortening_failure = failure;
+    if (failure.empty()) out.loop_steps_dropped = dropped;
   }
+  if (dropped == 0 || !failure.empty()) failure = build(searched);
+  if (!failure.empty()) return fail(failure);
+  // The paper's planning time: everything but the footsteps (timed apart, in build).
+  plan.stats.planning_time_s = seconds_since(t0) - plan.stats.footstep_time_s;
 
   plan.solved = true;
   plan.stats.plan_length = plan.actions.size();

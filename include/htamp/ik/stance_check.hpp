@@ -120,13 +120,12 @@ constraints::SupportPolygon current_support_polygon(const M& model, const typena
                                       std::span<const constraints::SoleRectangle>(rects.data(), n));
 }
 
-/// Checks q against every constraint. Runs forward kinematics and the centre of mass on `data`.
-/// All measurements are filled even after a failure; `failure` names the first one in the order
-/// feet, balance, joint limits, hand, self-collision.
+/// check_stance_constraints for a caller that has just run forward_kinematics(model, data, q)
+/// (a projection ends with it): the same report without a second FK pass.
 template <kin::kinematic_model M>
-StanceReport check_stance_constraints(const M& model, typename M::Data& data,
-                                      const StanceConstraints& c, const Eigen::Ref<const VectorX>& q,
-                                      const SelfCollisionCheck& in_self_collision = {}) {
+StanceReport check_stance_constraints_after_fk(const M& model, typename M::Data& data,
+                                               const StanceConstraints& c, const Eigen::Ref<const VectorX>& q,
+                                               const SelfCollisionCheck& in_self_collision = {}) {
   StanceReport r;
   const StanceTolerances& tol = c.tolerances;
   const auto fail = [&r](StanceFailure f) {
@@ -137,7 +136,6 @@ StanceReport check_stance_constraints(const M& model, typename M::Data& data,
     r.joint_violation = std::numeric_limits<double>::infinity();
     return r;
   }
-  forward_kinematics(model, data, q);
   // Feet: the displacement from the region, per coordinate (m, rad).
   double worst_score = -1;
   for (std::size_t i = 0; i < c.feet.size(); ++i) {
@@ -189,6 +187,17 @@ StanceReport check_stance_constraints(const M& model, typename M::Data& data,
     if (r.self_collision) fail(StanceFailure::self_collision);
   }
   return r;
+}
+
+/// Checks q against every constraint. Runs forward kinematics and the centre of mass on `data`.
+/// All measurements are filled even after a failure; `failure` names the first one in the order
+/// feet, balance, joint limits, hand, self-collision.
+template <kin::kinematic_model M>
+StanceReport check_stance_constraints(const M& model, typename M::Data& data,
+                                      const StanceConstraints& c, const Eigen::Ref<const VectorX>& q,
+                                      const SelfCollisionCheck& in_self_collision = {}) {
+  forward_kinematics(model, data, q);
+  return check_stance_constraints_after_fk(model, data, c, q, in_self_collision);
 }
 
 }  // namespace htamp::ik

@@ -126,6 +126,35 @@ inline const Isometry3& frame_placement(const Model& model, const Data& data, Fr
   return data.world_T_frame[static_cast<std::size_t>(frame)];
 }
 
+/// The world pose of `frame` at q computed along its own joint chain only (no Data): for a frame a
+/// few joints from the root, e.g. a leg's pelvis frame, this is a handful of products where
+/// forward_kinematics places every joint. Agrees with forward_kinematics + frame_placement.
+inline Isometry3 chain_placement(const Model& model, const Eigen::Ref<const VectorX>& q, FrameId frame) {
+  HTAMP_ASSERT(frame >= 0 && frame < model.nframes() && q.size() == model.nq());
+  const Frame& f = model.frame(frame);
+  Isometry3 acc = f.joint_T_frame;  // joint_T_frame, extended to the left joint by joint
+  for (JointId j = f.parent; j >= 0; j = model.joint(j).parent) {
+    const Joint& J = model.joint(j);
+    Isometry3 local = Isometry3::Identity();
+    switch (J.type) {
+      case JointType::Floating:
+        local.linear() = base_quaternion(q).normalized().toRotationMatrix();
+        local.translation() = q.head<3>();
+        break;
+      case JointType::Fixed:
+        break;
+      case JointType::Revolute:
+        local = J.parent_T_joint * Eigen::AngleAxisd(q[J.idx_q], J.axis);
+        break;
+      case JointType::Prismatic:
+        local = J.parent_T_joint * Eigen::Translation3d(q[J.idx_q] * J.axis);
+        break;
+    }
+    acc = local * acc;
+  }
+  return acc;
+}
+
 /// Geometric Jacobian of `frame` at its origin, world-aligned, rows [linear; angular], 6 x nv,
 /// written into J (resized only if it has the wrong size). Assumes forward_kinematics(model, data, q).
 /// Reads data only. Allocates nothing when J is already 6 x nv.

@@ -130,6 +130,10 @@ class FeetFixedProjector {
   ik::StanceReport check(const Eigen::Ref<const VectorX>& q) {
     return ik::check_stance_constraints(*model_, data_, constraints_, q);
   }
+  /// check() of the configuration project() just returned true for: data() already holds its FK.
+  ik::StanceReport check_projected(const Eigen::Ref<const VectorX>& q) {
+    return ik::check_stance_constraints_after_fk(*model_, data_, constraints_, q);
+  }
 
  private:
   void update_constraints() {
@@ -145,19 +149,20 @@ class FeetFixedProjector {
                                             std::span<const constraints::SoleRectangle>(rects.data(), legs_.size()));
     centroid_ = constraints::centroid(polygon_);
   }
+  // The leg IK needs only each leg's base frame, which the legs do not move: its chain
+  // placement, not a whole-body FK pass (one FK per projection then remains, in project()).
   bool solve_legs(Eigen::Ref<VectorX> q) {
-    kin::forward_kinematics(*model_, data_, q);
     for (std::size_t i = 0; i < legs_.size(); ++i) {
       const Leg& leg = *legs_[i].ik;
       const auto idx = leg.q_indices();
       typename Leg::Configuration seed, sol;
       for (int k = 0; k < Leg::num_joints; ++k) seed[k] = q[idx[static_cast<std::size_t>(k)]];
       const Isometry3 base_T_sole =
-          kin::frame_placement(*model_, data_, legs_[i].base_frame).inverse() * world_T_sole_[i];
+          kin::chain_placement(*model_, q, legs_[i].base_frame).inverse() * world_T_sole_[i];
       if (!leg.solve_nearest(base_T_sole, seed, sol)) return false;
       for (int k = 0; k < Leg::num_joints; ++k) q[idx[static_cast<std::size_t>(k)]] = sol[k];
     }
-    return true;  // the pelvis did not move: data_'s pelvis placement is still q's
+    return true;
   }
 
   const kin::Model* model_;
@@ -212,6 +217,12 @@ class StandingPlanner {
     return !collision::robot_in_collision(*backend_, std::span<const Isometry3>(proj_.data().world_T_frame),
                                           std::span<const collision::ObjectId>(ignore_));
   }
+  /// valid() of a configuration project_state() just returned true for (no second FK pass).
+  bool valid_projected(const Eigen::Ref<const VectorX>& q) {
+    if (!proj_.check_projected(q).ok()) return false;
+    return !collision::robot_in_collision(*backend_, std::span<const Isometry3>(proj_.data().world_T_frame),
+                                          std::span<const collision::ObjectId>(ignore_));
+  }
 
   /// A standing trajectory q_from -> q_to with the soles of q_from fixed (q_to must have the same
   /// soles to the check's tolerance). Both ends must pass valid(). Straight projected path first,
@@ -245,7 +256,7 @@ class StandingPlanner {
     State lo(dim_), hi(dim_);
     bounds(sa_, sb_, lo, hi);
     plan::RealVectorSpace<> space(lo, hi);
-    auto checker = [this](const State& s) { return project_state(s, q_) && valid(q_); };
+    auto checker = [this](const State& s) { return project_state(s, q_) && valid_projected(q_); };
     plan::DiscreteMotionValidator validator(space, checker, params_.max_joint_step);
     plan::RrtConnect<plan::RealVectorSpace<>, decltype(validator)> rrt(space, validator);
     const StopCondition budget = StopCondition(stop).set_max_iterations(
@@ -264,7 +275,7 @@ class StandingPlanner {
         qb = q_to;
       } else {
         qb = r.path.back();
-        if (!project_state(sp[i], qb) || !valid(qb))
+        if (!project_state(sp[i], qb) || !valid_projected(qb))
           return fail(r, Status::NoSolution, "RRT waypoint failed its re-check");
       }
       if (!append_segment(sp[i - 1], qa, sp[i], qb, r.path))
@@ -353,7 +364,7 @@ class StandingPlanner {
       VectorX q1 = prev;
       if (k == n) {
         q1 = qb;
-      } else if (!project_state(s1, q1) || !valid(q1)) {
+      } else if (!project_state(s1, q1) || !valid_projected(q1)) {
         return false;
       }
       if (!refine(s0, prev, s1, q1, 0, out)) return false;
@@ -373,7 +384,7 @@ class StandingPlanner {
     if (depth >= params_.max_bisections) return false;
     State sm = 0.5 * (sa + sb);
     VectorX qm = qa;
-    if (!project_state(sm, qm) || !valid(qm)) return false;
+    if (!project_state(sm, qm) || !valid_projected(qm)) return false;
     return refine(sa, qa, sm, qm, depth + 1, out) && refine(sm, qm, sb, qb, depth + 1, out);
   }
 
