@@ -4,12 +4,15 @@
 // median footstep time. Every solved plan is re-checked by the independent validator; an invalid
 // one aborts the run (a wrong plan is a defect, not a data point).
 //   bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b,..]
-//                   [--strategies a,b,..] [--searches ehc,gbfs]
+//                   [--strategies a,b,..] [--searches ehc,gbfs] [--optimize S]
 // Both search controls by default (enforced hill climbing, the planner's default, and the paper's
 // deferred GBFS). A failed run counts in the time median at the time limit, as the paper counts it.
 // Figures: scenario_<name>_<strategy>_{success,median_s,mad_s,plan_length,footsteps_ms} for the
 // DRC-HUBO with EHC, scenario_<name>_<strategy>_gbfs_... with GBFS, scenario_<robot>_<name>_... for
-// another robot.
+// another robot. Beside them the plan-quality medians (footsteps, per metre, execution-time
+// estimate) and the paper's plan lengths (star). With --optimize S each run keeps improving for S
+// seconds (PlannerOptions::optimize): the first plan's execution time is printed beside the one
+// returned (..._first_execution_s), and the time to the first plan (..._first_s).
 
 #include <cmath>
 #include <cstdio>
@@ -56,7 +59,17 @@ struct Cell {
   int trials = 0, solved = 0;
   std::vector<double> seconds, length, footsteps_ms;
   std::vector<double> footsteps, steps_per_m, execution_s;  // plan quality
+  std::vector<double> first_s, first_execution_s;            // the first plan (with --optimize)
 };
+
+/// The plan length of the paper's Fig. 10 (star roadmap), for the DRC-HUBO's scenarios.
+const char* paper_length(const std::string& robot, const std::string& scenario) {
+  if (robot != "drchubo") return "-";
+  if (scenario == "blocks") return "24";
+  if (scenario == "swap") return "27";
+  if (scenario == "puzzle") return "13";
+  return "-";
+}
 
 /// Planar length of a plan's routes (m).
 double route_metres(const io::Plan& p) {
@@ -72,6 +85,7 @@ struct Settings {
   double time_limit = 60.0;
   std::vector<std::string> scenarios{"blocks", "swap", "puzzle"}, strategies{"star", "rrt", "deferred"};
   std::vector<std::string> searches{"ehc", "gbfs"};
+  double optimize = 0;
 };
 
 /// Runs every cell of `robot`; false when a plan is invalid (the run stops).
@@ -95,6 +109,7 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         o.strategy = strategy_of(strategy);
         o.seed = static_cast<std::uint64_t>(seed);
         o.time_limit = set.time_limit;
+        o.optimize = set.optimize;
         const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, sc, o);
         ++cell.trials;
         std::fprintf(stderr, "  %s %s %s %s seed %d: %s, %.2f s\n", rname.c_str(), name.c_str(), strategy.c_str(),
@@ -118,6 +133,10 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         cell.footsteps.push_back(static_cast<double>(out.plan.footsteps.size()));
         if (const double m = route_metres(out.plan); m > 0) cell.steps_per_m.push_back(static_cast<double>(out.plan.footsteps.size()) / m);
         cell.execution_s.push_back(out.plan.stats.execution_time_s.value_or(0));
+        if (!out.improvements.empty()) {
+          cell.first_s.push_back(out.improvements.front().seconds);
+          cell.first_execution_s.push_back(out.improvements.front().execution_time_s);
+        }
       }
       const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy +
                               (search == "ehc" ? "" : "_" + search);
@@ -129,6 +148,10 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       bench::figure((key + "_footsteps").c_str(), bench::median(cell.footsteps));
       bench::figure((key + "_footsteps_per_m").c_str(), bench::median(cell.steps_per_m));
       bench::figure((key + "_execution_s").c_str(), bench::median(cell.execution_s));
+      if (set.optimize > 0) {
+        bench::figure((key + "_first_s").c_str(), bench::median(cell.first_s));
+        bench::figure((key + "_first_execution_s").c_str(), bench::median(cell.first_execution_s));
+      }
       std::fflush(stdout);
       cells.push_back(std::move(cell));
     }
@@ -150,13 +173,14 @@ int main(int argc, char** argv) {
     else if (a == "--strategies" && has_value) set.strategies = bench::split_list(argv[++i]);
     else if (a == "--searches" && has_value) set.searches = bench::split_list(argv[++i]);
     else if (a == "--robot" && has_value) robots = bench::split_list(argv[++i]);
+    else if (a == "--optimize" && has_value) set.optimize = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs]\n");
+      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs] [--optimize S]\n");
       return 2;
     }
   }
-  if (set.trials < 1 || !(set.time_limit > 0)) {
-    std::fprintf(stderr, "bench_scenarios: --trials must be >= 1 and --time-limit > 0\n");
+  if (set.trials < 1 || !(set.time_limit > 0) || !(set.optimize >= 0)) {
+    std::fprintf(stderr, "bench_scenarios: --trials must be >= 1, --time-limit > 0 and --optimize >= 0\n");
     return 2;
   }
   for (const std::string& r : robots)
@@ -178,8 +202,10 @@ int main(int argc, char** argv) {
   // and the execution-time estimate (stats.execution_time_s).
   std::printf("\ntime: median (MAD) of every run, a failed run at the limit (%.0f s); the rest: of the solved runs\n",
               set.time_limit);
-  std::printf("%-8s %-8s %-9s %-6s %8s %18s %12s %14s %10s %8s %11s\n", "robot", "scenario", "strategy", "search", "success",
-              "time median (MAD)", "plan length", "footsteps ms", "footsteps", "per m", "execution");
+  std::printf("%-8s %-8s %-9s %-6s %8s %18s %12s %6s %14s %10s %8s %11s", "robot", "scenario", "strategy", "search", "success",
+              "time median (MAD)", "plan length", "paper", "footsteps ms", "footsteps", "per m", "execution");
+  if (set.optimize > 0) std::printf(" %16s %14s", "first plan after", "its execution");
+  std::printf("\n");
   for (const Cell& c : cells) {
     char time[64] = "-", length[32] = "-", steps[32] = "-", nsteps[32] = "-", per_m[32] = "-", exec[32] = "-";
     std::snprintf(time, sizeof time, "%.2f (%.2f) s", bench::median(c.seconds), bench::mad(c.seconds));
@@ -190,8 +216,12 @@ int main(int argc, char** argv) {
       if (!c.steps_per_m.empty()) std::snprintf(per_m, sizeof per_m, "%.1f", bench::median(c.steps_per_m));
       std::snprintf(exec, sizeof exec, "%.0f s", bench::median(c.execution_s));
     }
-    std::printf("%-8s %-8s %-9s %-6s %7.0f%% %18s %12s %14s %10s %8s %11s\n", c.robot.c_str(), c.scenario.c_str(),
-                c.strategy.c_str(), c.search.c_str(), 100.0 * c.solved / c.trials, time, length, steps, nsteps, per_m, exec);
+    std::printf("%-8s %-8s %-9s %-6s %7.0f%% %18s %12s %6s %14s %10s %8s %11s", c.robot.c_str(), c.scenario.c_str(),
+                c.strategy.c_str(), c.search.c_str(), 100.0 * c.solved / c.trials, time, length,
+                paper_length(c.robot, c.scenario), steps, nsteps, per_m, exec);
+    if (set.optimize > 0 && !c.first_s.empty())
+      std::printf(" %14.2f s %12.0f s", bench::median(c.first_s), bench::median(c.first_execution_s));
+    std::printf("\n");
   }
   return 0;
 }

@@ -1,11 +1,12 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max] [--seed N]
-//                          [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]
+//                          [--time-limit S] [--optimize S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
 // Plans a scenario of the htamp-scenario/1 format with the robot its robot.model names (a bundled
 // robot, or a variant of one read from a URDF), shows progress, prints a summary, writes
 // the plan (htamp-plan/1), its storyboard and its 3-D replay (--html, docs/viewer.md). --seeds
 // replaces the generated grasp seeds of Algorithm 2 with a file of them (htamp-seeds/1);
-// --save-seeds writes the seeds in use.
+// --save-seeds writes the seeds in use. --optimize S keeps searching for up to S seconds after the
+// first plan for plans that take less time to carry out, and prints each one it finds.
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
 
 #include <charconv>
@@ -38,13 +39,14 @@ struct Args {
   htamp::task::HeuristicKind heuristic = htamp::humanoid::PlannerOptions{}.hbf.heuristic;
   std::uint64_t seed = 1;
   double time_limit = 60;
+  double optimize = 0;
   bool quiet = false;
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr,
                "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max]\n"
-               "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
+               "                  [--seed N] [--time-limit S] [--optimize S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
                what.c_str());
   std::exit(2);
@@ -86,6 +88,12 @@ Args parse(int argc, char** argv) {
       a.time_limit = std::strtod(s.c_str(), &end);
       if (end != s.c_str() + s.size() || !std::isfinite(a.time_limit) || a.time_limit <= 0 || a.time_limit > 1e6)
         usage_error("--time-limit must be a number of seconds in (0, 1e6], not \"" + s + "\"");
+    } else if (arg == "--optimize") {
+      const std::string s = value();
+      char* end = nullptr;
+      a.optimize = std::strtod(s.c_str(), &end);
+      if (end != s.c_str() + s.size() || !std::isfinite(a.optimize) || a.optimize < 0 || a.optimize > 1e6)
+        usage_error("--optimize must be a number of seconds in [0, 1e6], not \"" + s + "\"");
     } else if (arg == "--out") {
       a.out = value();
     } else if (arg == "--seeds") {
@@ -100,7 +108,7 @@ Args parse(int argc, char** argv) {
       a.quiet = true;
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max]\n"
-                  "                  [--seed N] [--time-limit S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
+                  "                  [--seed N] [--time-limit S] [--optimize S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
       std::exit(0);
     } else if (!arg.empty() && arg[0] == '-') {
@@ -175,6 +183,7 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   options.strategy = args.strategy;
   options.seed = args.seed;
   options.time_limit = args.time_limit;
+  options.optimize = args.optimize;
   options.hbf.search = args.search;
   options.hbf.heuristic = args.heuristic;
   const bool tty = !args.quiet && isatty(fileno(stderr));
@@ -200,8 +209,8 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   const auto& plan = outcome.plan;
   std::printf("scenario %s, strategy %s, seed %llu: %s\n", scenario.name.c_str(), plan.strategy.c_str(),
               static_cast<unsigned long long>(plan.seed), plan.solved ? "solved" : ("not solved: " + plan.reason).c_str());
-  std::printf("  planning %.3f s, footsteps %.3f s, plan length %llu, expansions %llu, footsteps %zu\n",
-              plan.stats.planning_time_s, plan.stats.footstep_time_s,
+  std::printf("  planning %.3f s (search %.3f s), footsteps %.3f s, plan length %llu, expansions %llu, footsteps %zu\n",
+              plan.stats.planning_time_s, outcome.search.seconds, plan.stats.footstep_time_s,
               static_cast<unsigned long long>(plan.stats.plan_length),
               static_cast<unsigned long long>(plan.stats.expansions), plan.footsteps.size());
   if (plan.stats.execution_time_s)
@@ -213,6 +222,12 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
               static_cast<unsigned long long>(c.ik_calls), static_cast<unsigned long long>(c.ik_failures),
               static_cast<unsigned long long>(c.approach_failures), static_cast<unsigned long long>(c.standing_failures),
               static_cast<unsigned long long>(c.route_calls), static_cast<unsigned long long>(c.route_failures));
+  if (args.optimize > 0)
+    for (std::size_t k = 0; k < outcome.improvements.size(); ++k) {
+      const auto& im = outcome.improvements[k];
+      std::printf("  %s at %.2f s: execution %.1f s, plan length %zu\n", k == 0 ? "first plan" : "improved",
+                  im.seconds, im.execution_time_s, im.plan_length);
+    }
   if (outcome.loop_steps_dropped)
     std::printf("  shortened: %zu steps of the search's plan dropped (stance loops, humanoid/shorten.hpp)\n", outcome.loop_steps_dropped);
   else if (!outcome.shortening_failure.empty())

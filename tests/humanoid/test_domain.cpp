@@ -25,6 +25,9 @@ struct StubGeometry {
   std::size_t object_count() const { return 3; }
   std::size_t button_count() const { return 1; }
   std::size_t field_count() const { return 2; }
+  // The anytime bound's costs: a walk 2 s, a manipulation 3 s.
+  double route_seconds(const humanoid::Route&) const { return 2.0; }
+  double manipulation_seconds(const humanoid::Manipulation&) const { return 3.0; }
   bool may_touch(const humanoid::Manipulation&, std::size_t object) const { return object != 2; }
   const std::vector<std::pair<std::size_t, bool>>& fields_set_by(std::size_t, bool is_down) const {
     return is_down ? down : release;
@@ -72,6 +75,8 @@ TEST_CASE("each action template's con and eff are the paper's (section III)", "[
     const auto body = instantiate(d, humanoid::move_template, {q, q2, tau});
     CHECK(same_conditions(body.con, {Cond::equals(Domain::r, q), Cond::is_none(Domain::h), Cond::equals(d.f(1), off)}));
     CHECK(same_effects(body.eff, {{Domain::r, q2}}));
+    CHECK(body.bound_cost == 2.0);  // the walk's seconds, not the search's unit cost
+    CHECK(body.cost == 1.0);
   }
   SECTION("MoveHolding(q, q', j, gamma, tau): con r = q, h = j, g = gamma, crossed fields off; eff r = q'") {
     const auto body = instantiate(d, humanoid::move_holding_template, {q, q2, j, gamma, tau});
@@ -84,6 +89,7 @@ TEST_CASE("each action template's con and eff are the paper's (section III)", "[
     CHECK(same_conditions(body.con, {Cond::equals(Domain::r, q), Cond::is_none(Domain::h), Cond::equals(d.o(0), p),
                                      clear(1), Cond::equals(d.f(0), off)}));
     CHECK(same_effects(body.eff, {{Domain::h, j}, {Domain::g, gamma}, {d.o(0), std::nullopt}}));
+    CHECK(body.bound_cost == 3.0);  // the manipulation's seconds
   }
   SECTION("Place(q, j, gamma, p, m): con r, h, g = q, j, gamma; o_i clear of m for i != j; eff h, g = None, o_j = p") {
     const auto body = instantiate(d, humanoid::place_template, {q, j, gamma, p, m});

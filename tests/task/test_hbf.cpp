@@ -217,3 +217,32 @@ TEST_CASE("Helpful macros carry the search several actions per step", "[task][hb
   CHECK(without.stats.macros == 0);
   CHECK(without.plan.size() <= without.stats.expansions);
 }
+
+// The anytime search's cost bound (HbfParams::cost_bound): no successor whose path costs the bound
+// or more is generated, so a plan found under it is cheaper, and a bound below the cheapest plan
+// leaves none. Each reverse-tower block must move at least once (two actions).
+TEST_CASE("A cost bound prunes: only plans cheaper than it are found", "[task][hbf][anytime]") {
+  const auto w = toy::BlocksWorld::reverse_tower(3);
+  for (SearchControl c : {SearchControl::DeferredBestFirst, SearchControl::EnforcedHillClimbing}) {
+    INFO("control " << static_cast<int>(c));
+    const auto first = solve(w, c);
+    require_valid(w, first);
+    CHECK(first.bound_cost == Approx(static_cast<double>(first.plan.size())));  // unit costs
+    HbfParams params;
+    params.search = c;
+    params.cost_bound = first.bound_cost;
+    htamp::Rng rng(2);
+    const auto cheaper = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
+    if (cheaper.solved()) {
+      require_valid(w, cheaper);
+      CHECK(cheaper.bound_cost < first.bound_cost);
+    } else {
+      CHECK(cheaper.status == Status::NoSolution);
+    }
+    params.cost_bound = 5.0;  // below the 6 actions any plan needs
+    htamp::Rng rng2(1);
+    const auto none = plan_hbf(w, params, rng2, htamp::StopCondition::after_iterations(5000));
+    CHECK_FALSE(none.solved());
+    CHECK(none.stats.pruned_by_cost > 0);
+  }
+}

@@ -12,10 +12,13 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <new>
 #include <optional>
 #include <span>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -23,6 +26,17 @@
 #include "htamp/collision/placed_shape.hpp"
 
 namespace htamp::collision {
+
+namespace detail {
+/// Stack room for the placed link shapes of one query, left uninitialised: value-initialising 64
+/// of them (12.8 kB) on every query took a quarter of the full state check.
+struct PlacedBuffer {
+  static constexpr std::size_t capacity = 64;
+  alignas(PlacedShape) unsigned char bytes[capacity * sizeof(PlacedShape)];
+  PlacedShape* data() noexcept { return reinterpret_cast<PlacedShape*>(bytes); }
+};
+static_assert(std::is_trivially_destructible_v<PlacedShape>);
+}  // namespace detail
 
 template <class Narrowphase>
 class ShapeEngine {
@@ -112,10 +126,11 @@ class ShapeEngine {
     check_frames(world_T_frame);
     if (self_pairs_.empty()) return false;
     // Place each link once on the stack; robots bigger than the buffer place per pair.
-    constexpr std::size_t kStack = 64;
+    constexpr std::size_t kStack = detail::PlacedBuffer::capacity;
     if (links_.size() <= kStack) {
-      std::array<PlacedShape, kStack> placed;
-      for (std::size_t i = 0; i < links_.size(); ++i) placed[i] = place_link(links_[i], world_T_frame);
+      detail::PlacedBuffer buffer;
+      PlacedShape* placed = buffer.data();
+      for (std::size_t i = 0; i < links_.size(); ++i) ::new (placed + i) PlacedShape(place_link(links_[i], world_T_frame));
       for (const auto& [i, j] : self_pairs_)
         if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j]))
           return true;
@@ -133,15 +148,39 @@ class ShapeEngine {
   /// checks together: the full state check is the standing planner's inner loop.
   bool robot_in_collision(std::span<const Isometry3> world_T_frame,
                           std::span<const ObjectId> ignore = {}) const {
-    constexpr std::size_t kStack = 64;
+    constexpr std::size_t kStack = detail::PlacedBuffer::capacity;
     if (links_.size() > kStack)
       return robot_hits_world(world_T_frame, ignore) || robot_hits_self(world_T_frame) ||
              held_hits_world(world_T_frame, ignore) || held_hits_robot(world_T_frame);
     check_frames(world_T_frame);
-    std::array<PlacedShape, kStack> placed;
+    detail::PlacedBuffer buffer;
+    PlacedShape* placed = buffer.data();
+    Aabb robot;  // of every link: the objects it misses are tested against no link
     for (std::size_t i = 0; i < links_.size(); ++i) {
-      placed[i] = place_link(links_[i], world_T_frame);
-      if (placed_hits_world(placed[i], ignore)) return true;
+      ::new (placed + i) PlacedShape(place_link(links_[i], world_T_frame));
+      robot.lo = i == 0 ? placed[i].aabb.lo : robot.lo.cwiseMin(placed[i].aabb.lo);
+      robot.hi = i == 0 ? placed[i].aabb.hi : robot.hi.cwiseMax(placed[i].aabb.hi);
+    }
+    std::array<std::uint32_t, kStack> near;
+    std::size_t n_near = 0;
+    bool all_near = false;  // more candidates than the buffer holds: test every object per link
+    for (std::size_t k = 0; k < active_aabb_.size(); ++k) {
+      if (!overlaps(robot, active_aabb_[k]) || (!ignore.empty() && is_ignored(active_id_[k], ignore))) continue;
+      if (n_near == kStack) {
+        all_near = true;
+        break;
+      }
+      near[n_near++] = static_cast<std::uint32_t>(k);
+    }
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      if (all_near) {
+        if (placed_hits_world(placed[i], ignore)) return true;
+        continue;
+      }
+      for (std::size_t c = 0; c < n_near; ++c) {
+        const std::uint32_t k = near[c];
+        if (overlaps(placed[i].aabb, active_aabb_[k]) && narrow_.intersect(placed[i], active_shape_[k])) return true;
+      }
     }
     for (const auto& [i, j] : self_pairs_)
       if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j])) return true;

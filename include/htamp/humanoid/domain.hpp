@@ -48,6 +48,8 @@ enum TemplateIds : task::TemplateId {
 ///             sample_manipulation(type, subject, grasp, pose, ctx) -> optional<manipulation index>
 ///             sample_route(from, to, holding, grasp, ctx) -> optional<route index>
 ///   tests:    object_clear_of(manipulation, pose) -> bool
+///   costs:    route_seconds(route), manipulation_seconds(manipulation) -> double (the anytime
+///             bound's cost of each action: seconds to carry it out)
 template <class Geometry>
 class HumanoidDomain {
  public:
@@ -120,6 +122,7 @@ class HumanoidDomain {
                           self.require_fields_off(geo->records().routes[a[2].id].fields_crossed, body);
                           body.assign(r, a[1]);
                           body.cost = 1.0;
+                          body.bound_cost = geo->route_seconds(geo->records().routes[a[2].id]);
                         }};
     t[move_holding_template] = {
         "move_holding",
@@ -128,6 +131,7 @@ class HumanoidDomain {
           body.require(r, a[0]).require(h, a[2]).require(g, a[3]);
           self.require_fields_off(geo->records().routes[a[4].id].fields_crossed, body);
           body.assign(r, a[1]);
+          body.bound_cost = geo->route_seconds(geo->records().routes[a[4].id]);
         }};
     t[pick_template] = {
         "pick",
@@ -138,6 +142,7 @@ class HumanoidDomain {
           self.require_clear(j, a[4], body);
           self.require_fields_off(geo->records().manipulations[a[4].id].fields_hit, body);
           body.assign(h, a[1]).assign(g, a[2]).assign_none(self.o(j));
+          body.bound_cost = geo->manipulation_seconds(geo->records().manipulations[a[4].id]);
         }};
     t[place_template] = {
         "place",
@@ -148,6 +153,7 @@ class HumanoidDomain {
           self.require_clear(j, a[4], body);
           self.require_fields_off(geo->records().manipulations[a[4].id].fields_hit, body);
           body.assign_none(h).assign_none(g).assign(self.o(j), a[3]);
+          body.bound_cost = geo->manipulation_seconds(geo->records().manipulations[a[4].id]);
         }};
     for (const bool down : {true, false}) {
       t[down ? press_down_template : press_release_template] = {
@@ -160,6 +166,7 @@ class HumanoidDomain {
             self.require_fields_off(geo->records().manipulations[a[2].id].fields_hit, body);
             body.assign(self.b(k), Value::flag(down));
             for (const auto& [m, enabled] : geo->fields_set_by(k, down)) body.assign(self.f(m), Value::flag(enabled));
+            body.bound_cost = geo->manipulation_seconds(geo->records().manipulations[a[2].id]);
           }};
     }
     return t;

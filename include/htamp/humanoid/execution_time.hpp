@@ -21,6 +21,19 @@ struct ExecutionTime {
   double total() const { return walking_s + standing_s; }
 };
 
+/// Seconds from configuration a to b of `model` (q layout) with every 1-dof joint at most at its
+/// velocity limit: the joint that must move furthest for its limit sets the time (the rule of
+/// execution_time below; the floating base and unlimited joints are not timed).
+inline double motion_seconds(const kin::Model& model, const VectorX& a, const VectorX& b) {
+  double dt = 0;
+  const VectorX& limit = model.velocity_limits();
+  for (const kin::Joint& j : model.joints()) {
+    if (j.nq != 1 || !(limit[j.idx_v] > 0) || !std::isfinite(limit[j.idx_v])) continue;
+    dt = std::max(dt, std::abs(b[j.idx_q] - a[j.idx_q]) / limit[j.idx_v]);
+  }
+  return dt;
+}
+
 /// The execution time of a plan for `model` (its joints named as in plan.joint_names), with
 /// `step_duration` seconds per footstep. Between two configurations of a trajectory, the joint
 /// that must move furthest for its velocity limit sets the time (every joint at its limit, no

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -24,7 +25,9 @@
 #include "htamp/collision/placed_shape.hpp"
 #include "htamp/constraints/tsr.hpp"
 #include "htamp/constraints/tsr_factories.hpp"
+#include "htamp/core/angles.hpp"
 #include "htamp/humanoid/concepts.hpp"
+#include "htamp/humanoid/execution_time.hpp"
 #include "htamp/humanoid/lazy_tests.hpp"
 #include "htamp/humanoid/options.hpp"
 #include "htamp/humanoid/plan_export.hpp"
@@ -531,6 +534,29 @@ class HumanoidGeometry {
   // --- what the planner reads -------------------------------------------------------------
   const walking::WalkingVolume& walking_volume() const { return volume_; }
   const walking::FootstepParams& footstep_params() const { return footsteps_; }
+
+  /// What a walk takes to carry out (s), the anytime bound's cost (task::ActionBody::bound_cost):
+  /// between consecutive waypoints, turning on the spot and walking forward at the footstep
+  /// limits, at the step duration (1 s per step where the robot gives none).
+  double route_seconds(const Route& route) const {
+    const double step = footsteps_.step_duration > 0 ? footsteps_.step_duration : 1.0;
+    double steps = 0;
+    for (std::size_t i = 1; i < route.waypoints.size(); ++i) {
+      const Pose2& a = route.waypoints[i - 1];
+      const Pose2& b = route.waypoints[i];
+      steps += std::hypot(b.x - a.x, b.y - a.y) / footsteps_.max_forward +
+               std::abs(wrap_angle(b.yaw - a.yaw)) / footsteps_.max_turn;
+    }
+    return steps * step;
+  }
+  /// What a manipulation takes (s): its standing trajectory there and back at the joint velocity
+  /// limits (humanoid/execution_time.hpp).
+  double manipulation_seconds(const Manipulation& m) const {
+    double s = 0;
+    for (std::size_t i = 1; i < m.trajectory.size(); ++i)
+      s += motion_seconds(robot_->model, m.trajectory[i - 1].q, m.trajectory[i].q);
+    return 2 * s;
+  }
   bool footprint_clear(walking::Foot foot, const Pose2& sole, const std::vector<bool>& fields_on) const {
     return world_.footprint_clear(footsteps_, foot, sole, fields_on);
   }

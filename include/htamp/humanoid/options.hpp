@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "htamp/io/plan.hpp"
 #include "htamp/task/search.hpp"
@@ -99,7 +100,18 @@ struct PlannerOptions {
   const std::atomic<bool>* cancel = nullptr;  ///< set from another thread to stop
   task::HbfProgressCallback progress;         ///< called every `progress_every` expansions
   std::size_t progress_every = 1;
+  /// Anytime improvement: seconds to keep searching after the first plan for plans that take less
+  /// time to carry out (0: return the first plan). Within `time_limit`. The plan then depends on
+  /// how fast the machine is, not only on the seed.
+  double optimize = 0;
   GeometryParams geometry;
+};
+
+/// A plan the planner found on its way: the first, then each one that took less time to carry out.
+struct PlanImprovement {
+  double seconds = 0;           ///< since planning began
+  double execution_time_s = 0;  ///< the plan's execution-time estimate
+  std::size_t plan_length = 0;
 };
 
 struct PlanOutcome {
@@ -110,6 +122,8 @@ struct PlanOutcome {
   /// when the shortened plan was not used; then `shortening_failure` says why, if one was tried.
   std::size_t loop_steps_dropped = 0;
   std::string shortening_failure;
+  /// The first plan, then each improvement of PlannerOptions::optimize (empty when unsolved).
+  std::vector<PlanImprovement> improvements;
   bool solved() const { return plan.solved; }
 };
 

@@ -84,9 +84,9 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
 
   // Walk a task plan: the state before each step tells which fields are on (for deferred routes
   // and footsteps); every step becomes its io::Plan entry. Empty on success, else the failure.
-  const auto build = [&](const TaskPlan& tp) -> std::string {
-    plan.actions.clear();
-    plan.footsteps.clear();
+  const auto build = [&](const TaskPlan& tp, io::Plan& into) -> std::string {
+    into.actions.clear();
+    into.footsteps.clear();
     const Records& rec = geo.records();
     // Which force fields are on in the state before step i.
     const auto fields_on_before = [&](std::size_t i) {
@@ -125,14 +125,14 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
                     w.route = geo.join_routes(w.route, waypoints, holding, route.grasp, fields_on, rng);
                   }
                 },
-                plan.actions.back());
+                into.actions.back());
             break;
           }
           const Pose2 from = rec.stances[route.from].base;
           if (holding)
-            plan.actions.push_back(io::MoveHoldingAction{geo.object_name(rec.grasps[route.grasp].object), from, to, std::move(waypoints)});
+            into.actions.push_back(io::MoveHoldingAction{geo.object_name(rec.grasps[route.grasp].object), from, to, std::move(waypoints)});
           else
-            plan.actions.push_back(io::MoveAction{from, to, std::move(waypoints)});
+            into.actions.push_back(io::MoveAction{from, to, std::move(waypoints)});
           break;
         }
         case pick_template:
@@ -150,7 +150,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
             p.grasp = pose_array(rec.grasps[m.grasp].palm_T_object);
             p.approach = std::move(in);
             p.depart = std::move(back);
-            plan.actions.push_back(std::move(p));
+            into.actions.push_back(std::move(p));
           } else {
             io::PlaceAction p;
             p.object = geo.object_name(m.subject);
@@ -160,7 +160,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
             p.object_pose = {c.x(), c.y(), c.z(), pose.yaw};
             p.approach = std::move(in);
             p.depart = std::move(back);
-            plan.actions.push_back(std::move(p));
+            into.actions.push_back(std::move(p));
           }
           break;
         }
@@ -171,9 +171,9 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
           std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
           there_and_back.insert(there_and_back.end(), back.begin() + 1, back.end());
           if (spec.template_id == press_down_template)
-            plan.actions.push_back(io::PressDownAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
+            into.actions.push_back(io::PressDownAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
           else
-            plan.actions.push_back(io::PressReleaseAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
+            into.actions.push_back(io::PressReleaseAction{geo.button_name(m.subject), rec.stances[m.stance].base, there_and_back});
           break;
         }
         default:
@@ -181,18 +181,18 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
       }
     }
     // Each walk of the final plan walked facing where it goes, where that takes fewer steps.
-    for (std::size_t k = 0; k < plan.actions.size(); ++k) {
+    for (std::size_t k = 0; k < into.actions.size(); ++k) {
       const auto& spec = tp.steps[first_step[k]];
       if (!is_walk(spec.template_id)) continue;
       const bool holding = spec.template_id == move_holding_template;
       const Route& route = rec.routes[spec.args[holding ? 4 : 2].id];
-      std::vector<Pose2>& walked = *io::route_of(plan.actions[k]);
+      std::vector<Pose2>& walked = *io::route_of(into.actions[k]);
       walked = geo.walk_forward(std::move(walked), holding, route.grasp, fields_on_before(first_step[k]));
     }
     // Footsteps: the paper's post-processing, for the final plan's routes only.
     const Clock::time_point tf = Clock::now();
-    for (std::size_t i = 0; i < plan.actions.size(); ++i) {
-      const std::vector<Pose2>* route = io::route_of(plan.actions[i]);
+    for (std::size_t i = 0; i < into.actions.size(); ++i) {
+      const std::vector<Pose2>* route = io::route_of(into.actions[i]);
       if (!route || route->size() < 2) continue;
       const std::vector<bool> fields_on = fields_on_before(first_step[i]);
       const auto steps = walking::plan_footsteps(*route, geo.footstep_params(),
@@ -201,54 +201,89 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
                                                  });
       if (!steps.ok()) return "infeasible: footsteps of action " + std::to_string(i) + ": " + steps.failure;
       for (const auto& s : steps.steps)
-        plan.footsteps.push_back({i, s.foot, s.pose});
+        into.footsteps.push_back({i, s.foot, s.pose});
     }
-    plan.stats.footstep_time_s = seconds_since(tf);
+    into.stats.footstep_time_s = seconds_since(tf);
 
     // The final state, replayed from the actions (io/replay.hpp, as the pictures and the validator
     // see the plan). A plan of ours that does not replay is an internal error, not bad input.
     try {
       io::WorldState end = io::initial_state(scenario);
-      for (std::size_t i = 0; i < plan.actions.size(); ++i) io::apply_action(scenario, end, plan.actions[i], i);
+      for (std::size_t i = 0; i < into.actions.size(); ++i) io::apply_action(scenario, end, into.actions[i], i);
       if (end.held) return "internal: \"" + *end.held + "\" is still held at the end";
-      plan.final_state = io::final_state_of(end);
+      into.final_state = io::final_state_of(end);
     } catch (const io::InputError& e) {
       return std::string("internal: the plan does not replay: ") + e.what();
     }
     return {};
   };
 
-  // The search's plan, then the same without its stance loops (humanoid/shorten.hpp), which is
-  // returned when it passes the validator; otherwise the search's plan is.
-  TaskPlan searched{result.plan, result.states};
-  TaskPlan shortened = searched;
-  const std::size_t dropped = drop_stance_loops(geo, domain, shortened, rng, stop);
-  std::string failure;
-  if (dropped > 0) {
-    failure = build(shortened);
-    if constexpr (detail_validate::naming_backend<Backend>) {
-      if (failure.empty()) {
-        plan.solved = true;
-        if (!validate_plan<Backend>(robot, scenario, plan, ValidateOptions{}, prototype).valid())
-          failure = "the shortened plan fails the validator";
-        plan.solved = false;
+  // A solved search's plan as an io::Plan: without its stance loops (humanoid/shorten.hpp) when
+  // that plan passes the validator, otherwise as the search found it. Empty on success.
+  const auto realize = [&](const task::HbfResult<Value>& found, io::Plan& into) -> std::string {
+    TaskPlan searched{found.plan, found.states};
+    TaskPlan shortened = searched;
+    const std::size_t dropped = drop_stance_loops(geo, domain, shortened, rng, stop);
+    std::string failure;
+    out.loop_steps_dropped = 0;
+    out.shortening_failure.clear();
+    if (dropped > 0) {
+      failure = build(shortened, into);
+      if constexpr (detail_validate::naming_backend<Backend>) {
+        if (failure.empty()) {
+          into.solved = true;
+          if (!validate_plan<Backend>(robot, scenario, into, ValidateOptions{}, prototype).valid())
+            failure = "the shortened plan fails the validator";
+          into.solved = false;
+        }
+      }
+      out.shortening_failure = failure;
+      if (failure.empty()) out.loop_steps_dropped = dropped;
+    }
+    if (dropped == 0 || !failure.empty()) failure = build(searched, into);
+    if (!failure.empty()) return failure;
+    into.solved = true;
+    into.stats.plan_length = into.actions.size();
+    const ExecutionTime et = execution_time(into, robot.model, geo.footstep_params().step_duration);
+    into.stats.execution_time_s = et.total();
+    into.stats.walking_time_s = et.walking_s;
+    into.stats.standing_time_s = et.standing_s;
+    return {};
+  };
+  {
+    const std::string failure = realize(result, plan);
+    if (!failure.empty()) return fail(failure);
+  }
+  out.improvements.push_back({seconds_since(t0), *plan.stats.execution_time_s, plan.actions.size()});
+
+  // Anytime improvement: search again (the samples of the earlier searches kept in the records,
+  // new ones drawn) under a cost bound, the last plan's seconds to carry out, so that only
+  // cheaper plans are found; a plan of lower execution time replaces the incumbent.
+  if (options.optimize > 0) {
+    const StopCondition anytime = stop.with_budget(options.optimize);
+    task::HbfParams ap = hp;
+    ap.progress_every = 0;
+    double bound = result.bound_cost;
+    std::size_t expansions = result.stats.expansions;
+    while (!anytime.should_stop()) {
+      ap.cost_bound = bound;
+      const auto again = task::plan_hbf(domain, ap, rng, anytime, {});
+      expansions += again.stats.expansions;
+      if (!again.solved()) break;  // out of time, or nothing cheaper under the bound
+      bound = std::min(bound, again.bound_cost);
+      io::Plan candidate = plan;
+      if (!realize(again, candidate).empty()) continue;
+      if (*candidate.stats.execution_time_s < *plan.stats.execution_time_s) {
+        plan = std::move(candidate);
+        out.search = again.stats;
+        out.improvements.push_back({seconds_since(t0), *plan.stats.execution_time_s, plan.actions.size()});
       }
     }
-    out.shortening_failure = failure;
-    if (failure.empty()) out.loop_steps_dropped = dropped;
+    out.search.expansions = expansions;
   }
-  if (dropped == 0 || !failure.empty()) failure = build(searched);
-  if (!failure.empty()) return fail(failure);
   // The paper's planning time: everything but the footsteps (timed apart, in build).
   plan.stats.planning_time_s = seconds_since(t0) - plan.stats.footstep_time_s;
-
-  plan.solved = true;
-  plan.stats.plan_length = plan.actions.size();
-  const ExecutionTime et = execution_time(plan, robot.model, geo.footstep_params().step_duration);
-  plan.stats.execution_time_s = et.total();
-  plan.stats.walking_time_s = et.walking_s;
-  plan.stats.standing_time_s = et.standing_s;
-  plan.stats.expansions = result.stats.expansions;
+  plan.stats.expansions = out.search.expansions;
   plan.stats.samples = geo.counters().by_kind();
   out.counters = geo.counters();
   return out;

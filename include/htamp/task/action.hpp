@@ -67,6 +67,10 @@ struct ActionBody {
   std::vector<ConditionSpec<Value>> con;
   std::vector<AssignmentSpec<Value>> eff;
   double cost = 1.0;
+  /// What the anytime search's cost bound (HbfParams::cost_bound) sums along a path, e.g. the
+  /// seconds the action takes to carry out; < 0: `cost`. Apart from `cost`, which the heuristics
+  /// count, so that a bound on execution time leaves the search's guidance as it is.
+  double bound_cost = -1.0;
 
   ActionBody& require(VarId x, Value v) { con.push_back(ConditionSpec<Value>::equals(x, std::move(v))); return *this; }
   ActionBody& require_none(VarId x) { con.push_back(ConditionSpec<Value>::is_none(x)); return *this; }
@@ -131,6 +135,7 @@ struct ActionInstance {
   std::vector<Condition> con;  // sorted, unique
   std::vector<Assignment> eff;  // sorted by var, one per var
   double cost = 1.0;
+  double bound_cost = 1.0;  ///< ActionBody::bound_cost, resolved
   std::vector<ActionInstance> steps;  // macros only
 
   bool is_macro() const noexcept { return template_id == macro_template; }
@@ -242,6 +247,7 @@ std::optional<ActionInstance> compose(const ActionInstance& a, const ActionInsta
   m.eff.insert(m.eff.end(), b.eff.begin(), b.eff.end());
   normalize(m.eff);
   m.cost = a.cost + b.cost;
+  m.bound_cost = a.bound_cost + b.bound_cost;
   for (const ActionInstance* p : a.primitives()) m.steps.push_back(*p);
   for (const ActionInstance* p : b.primitives()) m.steps.push_back(*p);
   return m;

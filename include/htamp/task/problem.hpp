@@ -105,6 +105,7 @@ class Problem {
       a.eff.push_back({e.var, values_.intern(e.value)});
     }
     a.cost = body.cost;
+    a.bound_cost = body.bound_cost < 0 ? body.cost : body.bound_cost;
     HTAMP_CHECK(normalize(a.con), "template " + tmpl.name + ": contradictory conditions");
     normalize(a.eff);
     return a;

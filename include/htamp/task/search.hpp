@@ -62,6 +62,10 @@ struct HbfParams {
   bool drop_plan_loops = true;
   /// Call the progress callback every this many expansions (0: never).
   std::size_t progress_every = 0;
+  /// Anytime search: a successor whose path from the start costs this much or more (the actions'
+  /// `bound_cost` summed) is not generated, so only plans cheaper than an incumbent are found
+  /// (PDDLStream's success_cost). Infinity: no bound.
+  double cost_bound = infinity;
 };
 
 struct HbfStats {
@@ -73,6 +77,7 @@ struct HbfStats {
   std::size_t duplicate_states = 0;
   std::size_t macros = 0;        ///< helpful macros proposed
   std::size_t loop_steps_dropped = 0;  ///< steps of the plan found that brought a state back (drop_plan_loops)
+  std::size_t pruned_by_cost = 0;      ///< successors not generated under HbfParams::cost_bound
   std::size_t sampler_calls = 0, samples_produced = 0, duplicate_samples = 0, sampler_failures = 0;
   std::size_t graph_actions = 0, graph_conditions = 0, samplers = 0;
   std::size_t test_evaluations = 0, test_cache_hits = 0;
@@ -89,6 +94,7 @@ struct HbfResult {
   std::vector<std::string> plan_names;   ///< the template name of each step
   std::vector<ActionInstance> instances; ///< the plan's interned instances (con, eff)
   std::vector<std::vector<std::optional<Value>>> states;  ///< initial state, then after each step
+  double bound_cost = 0;  ///< the plan's steps' bound_cost summed (what HbfParams::cost_bound bounds)
   HbfStats stats;
 
   bool solved() const noexcept { return status == Status::Solved; }
@@ -143,7 +149,7 @@ class HbfSearch {
       : problem_(d), graph_(problem_), params_(params), rng_(rng), stop_(stop), progress_(std::move(cb)) {}
 
   HbfResult<Value> run() {
-    nodes_.push_back({problem_.initial_state(), no_id, {}, 0});
+    nodes_.push_back({problem_.initial_state(), no_id, {}, 0, 0.0});
     if (problem_.goal_holds(nodes_[0].state)) return finish(Status::Solved, 0);
     return params_.search == SearchControl::DeferredBestFirst ? deferred_best_first() : enforced_hill_climbing();
   }
@@ -154,6 +160,7 @@ class HbfSearch {
     std::uint32_t parent;
     std::vector<ActionId> via;  // graph actions from the parent (several for a macro)
     std::size_t expansions;
+    double g;  // bound_cost of the path from the start
   };
   struct Successor {
     std::vector<ActionId> via;
@@ -346,10 +353,16 @@ class HbfSearch {
     return ev;
   }
 
-  std::uint32_t add_node(std::uint32_t parent, Successor&& succ) {
-    nodes_.push_back({std::move(succ.state), parent, std::move(succ.via), 0});
+  std::uint32_t add_node(std::uint32_t parent, Successor&& succ, double g) {
+    nodes_.push_back({std::move(succ.state), parent, std::move(succ.via), 0, g});
     ++stats_.generated;
     return static_cast<std::uint32_t>(nodes_.size() - 1);
+  }
+  /// The path cost of `parent` extended by `via`.
+  double cost_through(std::uint32_t parent, const std::vector<ActionId>& via) const {
+    double g = nodes_[parent].g;
+    for (ActionId a : via) g += graph_.actions()[a].bound_cost;
+    return g;
   }
 
   void report_progress(std::size_t open) {
@@ -464,8 +477,13 @@ class HbfSearch {
           ++stats_.duplicate_states;
           continue;
         }
+        const double g = cost_through(e.node, succ.via);
+        if (g >= params_.cost_bound) {
+          ++stats_.pruned_by_cost;
+          continue;
+        }
         const int tier = succ.tier;
-        const std::uint32_t child = add_node(e.node, std::move(succ));
+        const std::uint32_t child = add_node(e.node, std::move(succ), g);
         depth.push_back(depth[e.node] + 1);
         visited.emplace(nodes_[child].state, child);
         if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
@@ -517,11 +535,16 @@ class HbfSearch {
           break;
         }
         for (Successor& succ : ev.successors) {
+          const double g = cost_through(id, succ.via);
+          if (g >= params_.cost_bound) {
+            ++stats_.pruned_by_cost;
+            continue;
+          }
           if (!seen.insert(succ.state).second) {
             ++stats_.duplicate_states;
             continue;
           }
-          const std::uint32_t child = add_node(id, std::move(succ));
+          const std::uint32_t child = add_node(id, std::move(succ), g);
           if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
           queue.push_back(child);
         }
@@ -584,6 +607,7 @@ class HbfSearch {
         HTAMP_CHECK(applicable(inst, s, oracle), "internal: plan step not applicable");
         s = apply(inst, std::move(s));
         res.states.push_back(problem_.typed(s));
+        res.bound_cost += inst.bound_cost;
         res.plan.push_back(problem_.spec(inst));
         res.plan_names.push_back(problem_.templates()[inst.template_id].name);
         res.instances.push_back(inst);
