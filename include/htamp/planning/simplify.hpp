@@ -77,7 +77,9 @@ std::size_t shortcut_path(const Space& space, Validator& validator,
     const double after =
         space.distance(path[i], a) + space.distance(a, b) + space.distance(b, path[j + 1]);
     if (!(after < before - 1e-12 * std::max(1.0, before))) continue;
-    if (!validator.check_motion(path[i], a) || !validator.check_motion(a, b) ||
+    // The new edge a -> b first: it is the one that usually fails; the two pieces of old edges
+    // (path[i] -> a, b -> path[j+1]) nearly always pass and are checked only then.
+    if (!validator.check_motion(a, b) || !validator.check_motion(path[i], a) ||
         !validator.check_motion(b, path[j + 1]))
       continue;
     // path[0..i], a, b, path[j+1..]: the j - i states path[i+1..j] give way to two.
