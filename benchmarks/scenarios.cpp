@@ -12,7 +12,9 @@
 // another robot. Beside them the plan-quality medians (footsteps, per metre, execution-time
 // estimate) and the paper's plan lengths (star). With --optimize S each run keeps improving for S
 // seconds (PlannerOptions::optimize): the first plan's execution time is printed beside the one
-// returned (..._first_execution_s), and the time to the first plan (..._first_s).
+// returned (..._first_execution_s), and the time to the first plan (..._first_s). The search
+// overhead (..._search_overhead): planning time over the summed time of making the samples the
+// plan uses (its grasp IK with standing trajectories, its routes), each timed when it was made.
 
 #include <cmath>
 #include <cstdio>
@@ -60,6 +62,7 @@ struct Cell {
   std::vector<double> seconds, length, footsteps_ms;
   std::vector<double> footsteps, steps_per_m, execution_s;  // plan quality
   std::vector<double> first_s, first_execution_s;            // the first plan (with --optimize)
+  std::vector<double> overhead;  // planning time over the time of making the plan's own samples
 };
 
 /// The plan length of the paper's Fig. 10 (star roadmap), for the DRC-HUBO's scenarios.
@@ -133,6 +136,7 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         cell.footsteps.push_back(static_cast<double>(out.plan.footsteps.size()));
         if (const double m = route_metres(out.plan); m > 0) cell.steps_per_m.push_back(static_cast<double>(out.plan.footsteps.size()) / m);
         cell.execution_s.push_back(out.plan.stats.execution_time_s.value_or(0));
+        if (out.sample_seconds > 0) cell.overhead.push_back(out.plan.stats.planning_time_s / out.sample_seconds);
         if (!out.improvements.empty()) {
           cell.first_s.push_back(out.improvements.front().seconds);
           cell.first_execution_s.push_back(out.improvements.front().execution_time_s);
@@ -148,6 +152,7 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       bench::figure((key + "_footsteps").c_str(), bench::median(cell.footsteps));
       bench::figure((key + "_footsteps_per_m").c_str(), bench::median(cell.steps_per_m));
       bench::figure((key + "_execution_s").c_str(), bench::median(cell.execution_s));
+      bench::figure((key + "_search_overhead").c_str(), bench::median(cell.overhead));
       if (set.optimize > 0) {
         bench::figure((key + "_first_s").c_str(), bench::median(cell.first_s));
         bench::figure((key + "_first_execution_s").c_str(), bench::median(cell.first_execution_s));
@@ -202,12 +207,12 @@ int main(int argc, char** argv) {
   // and the execution-time estimate (stats.execution_time_s).
   std::printf("\ntime: median (MAD) of every run, a failed run at the limit (%.0f s); the rest: of the solved runs\n",
               set.time_limit);
-  std::printf("%-8s %-8s %-9s %-6s %8s %18s %12s %6s %14s %10s %8s %11s", "robot", "scenario", "strategy", "search", "success",
-              "time median (MAD)", "plan length", "paper", "footsteps ms", "footsteps", "per m", "execution");
+  std::printf("%-8s %-8s %-9s %-6s %8s %18s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search", "success",
+              "time median (MAD)", "plan length", "paper", "footsteps ms", "footsteps", "per m", "execution", "overhead");
   if (set.optimize > 0) std::printf(" %16s %14s", "first plan after", "its execution");
   std::printf("\n");
   for (const Cell& c : cells) {
-    char time[64] = "-", length[32] = "-", steps[32] = "-", nsteps[32] = "-", per_m[32] = "-", exec[32] = "-";
+    char time[64] = "-", length[32] = "-", steps[32] = "-", nsteps[32] = "-", per_m[32] = "-", exec[32] = "-", over[32] = "-";
     std::snprintf(time, sizeof time, "%.2f (%.2f) s", bench::median(c.seconds), bench::mad(c.seconds));
     if (c.solved > 0) {
       std::snprintf(length, sizeof length, "%.0f", bench::median(c.length));
@@ -215,10 +220,11 @@ int main(int argc, char** argv) {
       std::snprintf(nsteps, sizeof nsteps, "%.0f", bench::median(c.footsteps));
       if (!c.steps_per_m.empty()) std::snprintf(per_m, sizeof per_m, "%.1f", bench::median(c.steps_per_m));
       std::snprintf(exec, sizeof exec, "%.0f s", bench::median(c.execution_s));
+      if (!c.overhead.empty()) std::snprintf(over, sizeof over, "%.1f", bench::median(c.overhead));
     }
-    std::printf("%-8s %-8s %-9s %-6s %7.0f%% %18s %12s %6s %14s %10s %8s %11s", c.robot.c_str(), c.scenario.c_str(),
+    std::printf("%-8s %-8s %-9s %-6s %7.0f%% %18s %12s %6s %14s %10s %8s %11s %9s", c.robot.c_str(), c.scenario.c_str(),
                 c.strategy.c_str(), c.search.c_str(), 100.0 * c.solved / c.trials, time, length,
-                paper_length(c.robot, c.scenario), steps, nsteps, per_m, exec);
+                paper_length(c.robot, c.scenario), steps, nsteps, per_m, exec, over);
     if (set.optimize > 0 && !c.first_s.empty())
       std::printf(" %14.2f s %12.0f s", bench::median(c.first_s), bench::median(c.first_execution_s));
     std::printf("\n");

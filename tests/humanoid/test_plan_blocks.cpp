@@ -150,3 +150,22 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
       CHECK((only_walks || !same_but_robot(states[i], states[j])));
     }
 }
+
+// The paper's search control, deferred greedy best-first search, on blocks. From the start no walk
+// reaches a place stance (a walk holding a block starts where it was picked), so the start's
+// evaluation leaves the goal relaxed-unreachable; the search must still go on from its successors
+// (the picks), or it re-evaluates the start until the time runs out.
+TEST_CASE("blocks: deferred greedy best-first search solves it too", "[humanoid][plan][gbfs]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  humanoid::PlannerOptions options;
+  options.hbf.search = task::SearchControl::DeferredBestFirst;
+  options.seed = 1;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
+  INFO("reason: " << out.plan.reason);
+  REQUIRE(out.solved());
+  CHECK(out.search.expansions < 1000);
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, out.plan);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
+  CHECK(report.valid());
+}

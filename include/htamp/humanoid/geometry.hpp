@@ -314,6 +314,7 @@ class HumanoidGeometry {
   /// fields are left to the conditions (the lazy tests) and recorded.
   std::optional<std::size_t> sample_manipulation(Manipulation::Type type, std::size_t subject, std::size_t grasp,
                                                  std::size_t pose, task::SampleContext& ctx) {
+    const Clock::time_point t0 = Clock::now();
     Manipulation m;
     m.type = type;
     m.subject = subject;
@@ -331,6 +332,7 @@ class HumanoidGeometry {
         twin.type = Manipulation::Type::Pick;
         twin.holding_in = false;
         twin.holding_out = true;
+        twin.seconds = 0;  // no sampling: the place's motion, paid for once
         ++counters_.pick;
         rec_.manipulations.push_back(std::move(twin));
         return rec_.manipulations.size() - 1;
@@ -416,6 +418,7 @@ class HumanoidGeometry {
     if ((pick || place) && !clears_manipulated_object(waypoints, m)) return failed(counters_.standing_failures);
     m.stance = add_stance(base);
     record_motion(m, std::move(waypoints), grasp, holding_any);
+    m.seconds = seconds_since(t0);
     rec_.manipulations.push_back(std::move(m));
     return rec_.manipulations.size() - 1;
   }
@@ -423,6 +426,7 @@ class HumanoidGeometry {
   /// A walking route between two stances (holding an object with `grasp` when `holding`).
   std::optional<std::size_t> sample_route(std::size_t from, std::size_t to, bool holding, std::size_t grasp,
                                           task::SampleContext& ctx) {
+    const Clock::time_point t0 = Clock::now();
     ++counters_.move;
     Route route;
     route.from = from;
@@ -454,6 +458,7 @@ class HumanoidGeometry {
       }
     }
     route.waypoints = std::move(path);
+    route.seconds = seconds_since(t0);
     rec_.routes.push_back(std::move(route));
     return rec_.routes.size() - 1;
   }

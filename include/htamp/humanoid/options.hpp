@@ -124,6 +124,10 @@ struct PlanOutcome {
   std::string shortening_failure;
   /// The first plan, then each improvement of PlannerOptions::optimize (empty when unsolved).
   std::vector<PlanImprovement> improvements;
+  /// The summed wall time of making the samples the returned plan uses (each grasp IK with its
+  /// standing trajectory, each route), timed when each was made; planning time over this is the
+  /// search overhead. Routes of the deferred strategy, planned after the search, count 0.
+  double sample_seconds = 0;
   bool solved() const { return plan.solved; }
 };
 

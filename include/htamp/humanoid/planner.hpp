@@ -220,7 +220,22 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
 
   // A solved search's plan as an io::Plan: without its stance loops (humanoid/shorten.hpp) when
   // that plan passes the validator, otherwise as the search found it. Empty on success.
-  const auto realize = [&](const task::HbfResult<Value>& found, io::Plan& into) -> std::string {
+  // What making the samples of a task plan took (PlanOutcome::sample_seconds).
+  const auto sample_seconds = [&](const TaskPlan& tp) {
+    const Records& rec = geo.records();
+    double t = 0;
+    for (const auto& step : tp.steps) {
+      switch (step.template_id) {
+        case move_template: t += rec.routes[step.args[2].id].seconds; break;
+        case move_holding_template: t += rec.routes[step.args[4].id].seconds; break;
+        case pick_template:
+        case place_template: t += rec.manipulations[step.args[4].id].seconds; break;
+        default: t += rec.manipulations[step.args[2].id].seconds; break;
+      }
+    }
+    return t;
+  };
+  const auto realize = [&](const task::HbfResult<Value>& found, io::Plan& into, double& sampled) -> std::string {
     TaskPlan searched{found.plan, found.states};
     TaskPlan shortened = searched;
     const std::size_t dropped = drop_stance_loops(geo, domain, shortened, rng, stop);
@@ -240,7 +255,11 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
       out.shortening_failure = failure;
       if (failure.empty()) out.loop_steps_dropped = dropped;
     }
-    if (dropped == 0 || !failure.empty()) failure = build(searched, into);
+    sampled = sample_seconds(shortened);
+    if (dropped == 0 || !failure.empty()) {
+      failure = build(searched, into);
+      sampled = sample_seconds(searched);
+    }
     if (!failure.empty()) return failure;
     into.solved = true;
     into.stats.plan_length = into.actions.size();
@@ -251,7 +270,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     return {};
   };
   {
-    const std::string failure = realize(result, plan);
+    const std::string failure = realize(result, plan, out.sample_seconds);
     if (!failure.empty()) return fail(failure);
   }
   out.improvements.push_back({seconds_since(t0), *plan.stats.execution_time_s, plan.actions.size()});
@@ -272,9 +291,11 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
       if (!again.solved()) break;  // out of time, or nothing cheaper under the bound
       bound = std::min(bound, again.bound_cost);
       io::Plan candidate = plan;
-      if (!realize(again, candidate).empty()) continue;
+      double sampled = 0;
+      if (!realize(again, candidate, sampled).empty()) continue;
       if (*candidate.stats.execution_time_s < *plan.stats.execution_time_s) {
         plan = std::move(candidate);
+        out.sample_seconds = sampled;
         out.search = again.stats;
         out.improvements.push_back({seconds_since(t0), *plan.stats.execution_time_s, plan.actions.size()});
       }

@@ -85,6 +85,7 @@ struct Manipulation {
   std::vector<std::size_t> fields_hit;  ///< force fields this motion passes through (must be disabled)
   Vector3 reach_center = Vector3::Zero();  ///< centre and radius of a sphere holding every link
   double reach_radius = 0;
+  double seconds = 0;  ///< wall time of the sampler call that made it (its IK and standing trajectory)
 };
 
 /// A walking route between two stances (optionally holding an object with a grasp).
@@ -95,6 +96,7 @@ struct Route {
   bool deferred = false;  ///< planned after the search (the `deferred` strategy)
   std::vector<Pose2> waypoints;
   std::vector<std::size_t> fields_crossed;  ///< must be disabled to walk it
+  double seconds = 0;  ///< wall time of the call that planned it
 };
 
 /// Every table of values. Deques: references stay valid while samplers append.

@@ -66,10 +66,11 @@ std::size_t drop_stance_loops(Geometry& geo, const HumanoidDomain<Geometry>& dom
       if (from != to) {
         std::vector<bool> fields_on(geo.field_count());
         for (std::size_t m = 0; m < geo.field_count(); ++m) fields_on[m] = states[i][domain.f(m)]->id == 1;
+        const Clock::time_point t0 = Clock::now();
         auto waypoints = geo.plan_route_now(from, to, holding, grasp, fields_on, rng, stop);
         if (!waypoints) continue;
         auto& routes = geo.records().routes;
-        routes.push_back(Route{from, to, holding, grasp, false, std::move(*waypoints), {}});
+        routes.push_back(Route{from, to, holding, grasp, false, std::move(*waypoints), {}, seconds_since(t0)});
         const Value route = Value::route(routes.size() - 1);
         if (holding)
           walk.push_back({move_holding_template,

@@ -465,13 +465,13 @@ class HbfSearch {
         if (best_h < infinity) turns[1] -= static_cast<long>(params_.preferred_boost);
         best_h = ev.h;
       }
-      if (ev.h == infinity && ev.can_produce) {
-        // The budget ran out before the goal became relaxed-reachable: not a dead end, an
-        // unfinished evaluation. Keep the key it had, behind its peers, and evaluate it again later.
-        push(e.key + params_.reexpansion_penalty * static_cast<double>(k), 3, e.node, false, false);
-        report_progress(open.size());
-        continue;
-      }
+      // The budget ran out before the goal became relaxed-reachable: not a dead end, an unfinished
+      // evaluation. It keeps the key it had, behind its peers, to be evaluated again later, and
+      // so do its successors: a state-conditioned sampler may only produce from them (a walk
+      // holding a block starts where it was picked), and the goal may be relaxed-reachable from
+      // them when it is not from here. Queued at h = infinity they would never be reached.
+      const bool unfinished = ev.h == infinity && ev.can_produce;
+      const double key = unfinished ? e.key + params_.reexpansion_penalty * static_cast<double>(k) : ev.h;
       for (Successor& succ : ev.successors) {
         if (visited.count(succ.state)) {
           ++stats_.duplicate_states;
@@ -487,9 +487,11 @@ class HbfSearch {
         depth.push_back(depth[e.node] + 1);
         visited.emplace(nodes_[child].state, child);
         if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
-        push(ev.h, tier, child, tier <= 1, true);
+        push(key, tier, child, tier <= 1, true);
       }
-      if (ev.can_produce)
+      if (unfinished)
+        push(key, 3, e.node, false, false);
+      else if (ev.can_produce)
         push(ev.h + params_.reexpansion_penalty * static_cast<double>(k), 3, e.node, false, false);
       report_progress(open.size());
     }
