@@ -218,8 +218,6 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     return {};
   };
 
-  // A solved search's plan as an io::Plan: without its stance loops (humanoid/shorten.hpp) when
-  // that plan passes the validator, otherwise as the search found it. Empty on success.
   // What making the samples of a task plan took (PlanOutcome::sample_seconds).
   const auto sample_seconds = [&](const TaskPlan& tp) {
     const Records& rec = geo.records();
@@ -235,13 +233,20 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     }
     return t;
   };
-  const auto realize = [&](const task::HbfResult<Value>& found, io::Plan& into, double& sampled) -> std::string {
+  // A solved search's plan as an io::Plan: without its stance loops (humanoid/shorten.hpp) when
+  // that plan passes the validator, otherwise as the search found it.
+  struct Realized {
+    std::string failure;             // empty on success
+    std::size_t loop_steps_dropped = 0;
+    std::string shortening_failure;  // why the shortened plan was not used, if one was tried
+    double sample_seconds = 0;
+  };
+  const auto realize = [&](const task::HbfResult<Value>& found, io::Plan& into) {
+    Realized r;
     TaskPlan searched{found.plan, found.states};
     TaskPlan shortened = searched;
     const std::size_t dropped = drop_stance_loops(geo, domain, shortened, rng, stop);
-    std::string failure;
-    out.loop_steps_dropped = 0;
-    out.shortening_failure.clear();
+    std::string& failure = r.failure;
     if (dropped > 0) {
       failure = build(shortened, into);
       if constexpr (detail_validate::naming_backend<Backend>) {
@@ -252,26 +257,32 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
           into.solved = false;
         }
       }
-      out.shortening_failure = failure;
-      if (failure.empty()) out.loop_steps_dropped = dropped;
+      r.shortening_failure = failure;
+      if (failure.empty()) r.loop_steps_dropped = dropped;
     }
-    sampled = sample_seconds(shortened);
+    r.sample_seconds = sample_seconds(shortened);
     if (dropped == 0 || !failure.empty()) {
       failure = build(searched, into);
-      sampled = sample_seconds(searched);
+      r.sample_seconds = sample_seconds(searched);
     }
-    if (!failure.empty()) return failure;
+    if (!failure.empty()) return r;
     into.solved = true;
     into.stats.plan_length = into.actions.size();
     const ExecutionTime et = execution_time(into, robot.model, geo.footstep_params().step_duration);
     into.stats.execution_time_s = et.total();
     into.stats.walking_time_s = et.walking_s;
     into.stats.standing_time_s = et.standing_s;
-    return {};
+    return r;
+  };
+  const auto keep = [&](const Realized& r) {
+    out.loop_steps_dropped = r.loop_steps_dropped;
+    out.shortening_failure = r.shortening_failure;
+    out.sample_seconds = r.sample_seconds;
   };
   {
-    const std::string failure = realize(result, plan, out.sample_seconds);
-    if (!failure.empty()) return fail(failure);
+    const Realized r = realize(result, plan);
+    if (!r.failure.empty()) return fail(r.failure);
+    keep(r);
   }
   out.improvements.push_back({seconds_since(t0), *plan.stats.execution_time_s, plan.actions.size()});
 
@@ -291,11 +302,11 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
       if (!again.solved()) break;  // out of time, or nothing cheaper under the bound
       bound = std::min(bound, again.bound_cost);
       io::Plan candidate = plan;
-      double sampled = 0;
-      if (!realize(again, candidate, sampled).empty()) continue;
+      const Realized r = realize(again, candidate);
+      if (!r.failure.empty()) continue;
       if (*candidate.stats.execution_time_s < *plan.stats.execution_time_s) {
         plan = std::move(candidate);
-        out.sample_seconds = sampled;
+        keep(r);
         out.search = again.stats;
         out.improvements.push_back({seconds_since(t0), *plan.stats.execution_time_s, plan.actions.size()});
       }
