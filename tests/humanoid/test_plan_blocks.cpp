@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <optional>
 
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/backends/primitive/backend.hpp"
@@ -131,9 +132,23 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
   const auto near = [](const Pose2& a, const Pose2& b) {
     return std::abs(a.x - b.x) < 1e-9 && std::abs(a.y - b.y) < 1e-9 && std::abs(a.yaw - b.yaw) < 1e-9;
   };
-  const auto same_but_robot = [&](const io::WorldState& a, const io::WorldState& b) {
+  const std::vector<io::WorldState> states = io::states_along(sc, out.plan);
+  // The grasp in the hand before each action and after the last (the replay keeps where the held
+  // block sits relative to the base at its pick, which differs by stance for the same grasp).
+  std::vector<std::optional<io::PoseArray>> grasp(states.size());
+  for (std::size_t i = 0; i < out.plan.actions.size(); ++i) {
+    grasp[i + 1] = grasp[i];
+    if (const auto* pk = std::get_if<io::PickAction>(&out.plan.actions[i])) grasp[i + 1] = pk->grasp;
+    if (std::holds_alternative<io::PlaceAction>(out.plan.actions[i])) grasp[i + 1].reset();
+  }
+  const auto same_but_robot = [&](std::size_t i, std::size_t j) {
+    const io::WorldState& a = states[i];
+    const io::WorldState& b = states[j];
     if (a.held != b.held || a.buttons != b.buttons || a.force_fields != b.force_fields) return false;
-    if (a.held && !near(a.base_T_held, b.base_T_held)) return false;
+    if (grasp[i].has_value() != grasp[j].has_value()) return false;
+    if (grasp[i])
+      for (std::size_t k = 0; k < grasp[i]->size(); ++k)
+        if (std::abs((*grasp[i])[k] - (*grasp[j])[k]) > 1e-9) return false;
     for (const auto& [name, pa] : a.objects) {
       if (a.held && name == *a.held) continue;  // carried: its world pose follows the robot
       const io::ObjectPlacement& pb = b.objects.at(name);
@@ -141,13 +156,12 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
     }
     return true;
   };
-  const std::vector<io::WorldState> states = io::states_along(sc, out.plan);
   for (std::size_t i = 0; i < states.size(); ++i)
     for (std::size_t j = i + 2; j < states.size(); ++j) {
       bool only_walks = true;
       for (std::size_t k = i; k < j; ++k) only_walks = only_walks && io::route_of(out.plan.actions[k]) != nullptr;
       INFO("actions " << i << " to " << j - 1);
-      CHECK((only_walks || !same_but_robot(states[i], states[j])));
+      CHECK((only_walks || !same_but_robot(i, j)));
     }
 }
 
