@@ -131,10 +131,7 @@ class ShapeEngine {
       detail::PlacedBuffer buffer;
       PlacedShape* placed = buffer.data();
       for (std::size_t i = 0; i < links_.size(); ++i) ::new (placed + i) PlacedShape(place_link(links_[i], world_T_frame));
-      for (const auto& [i, j] : self_pairs_)
-        if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j]))
-          return true;
-      return false;
+      return placed_links_hit_each_other(placed);
     }
     for (const auto& [i, j] : self_pairs_) {
       const PlacedShape a = place_link(links_[i], world_T_frame);
@@ -182,8 +179,7 @@ class ShapeEngine {
         if (overlaps(placed[i].aabb, active_aabb_[k]) && narrow_.intersect(placed[i], active_shape_[k])) return true;
       }
     }
-    for (const auto& [i, j] : self_pairs_)
-      if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j])) return true;
+    if (placed_links_hit_each_other(placed)) return true;
     if (!held_) return false;
     const PlacedShape h = place_held(world_T_frame);
     if (placed_hits_world(h, ignore)) return true;
@@ -245,6 +241,12 @@ class ShapeEngine {
       if (!ignore.empty() && is_ignored(active_id_[i], ignore)) continue;
       if (narrow_.intersect(q, active_shape_[i])) return true;
     }
+    return false;
+  }
+  // The self-collision pairs over links already placed (placed[i] is link i).
+  bool placed_links_hit_each_other(const PlacedShape* placed) const {
+    for (const auto& [i, j] : self_pairs_)
+      if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j])) return true;
     return false;
   }
   static PlacedShape place_link(const Link& l, std::span<const Isometry3> world_T_frame) {

@@ -66,6 +66,13 @@ class HumanoidDomain {
     return static_cast<task::VarId>(3 + geo_->object_count() + geo_->button_count() + m);
   }
 
+  /// Which force fields are on in a state (typed, as HbfResult::states holds them).
+  std::vector<bool> fields_on(const std::vector<std::optional<Value>>& s) const {
+    std::vector<bool> on(geo_->field_count());
+    for (std::size_t m = 0; m < on.size(); ++m) on[m] = s[f(m)]->id == 1;
+    return on;
+  }
+
   std::vector<std::string> variables() const {
     std::vector<std::string> v{"r", "h", "g"};
     for (std::size_t i = 0; i < geo_->object_count(); ++i) v.push_back("o_" + geo_->object_name(i));

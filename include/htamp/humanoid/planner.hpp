@@ -89,11 +89,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     into.footsteps.clear();
     const Records& rec = geo.records();
     // Which force fields are on in the state before step i.
-    const auto fields_on_before = [&](std::size_t i) {
-      std::vector<bool> on(geo.field_count());
-      for (std::size_t m = 0; m < geo.field_count(); ++m) on[m] = tp.states[i][domain.f(m)]->id == 1;
-      return on;
-    };
+    const auto fields_on_before = [&](std::size_t i) { return domain.fields_on(tp.states[i]); };
     std::vector<std::size_t> first_step;     // per plan action: its first step of the task plan
     for (std::size_t i = 0; i < tp.steps.size(); ++i) {
       const auto& spec = tp.steps[i];

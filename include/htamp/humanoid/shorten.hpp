@@ -31,9 +31,7 @@ inline bool is_walk(task::TemplateId t) { return t == move_template || t == move
 
 /// Two states that differ at most in the robot's stance (the grasp only counts while holding).
 template <class Domain>
-bool same_but_stance(const Domain& domain, const std::vector<std::optional<Value>>& a,
-                     const std::vector<std::optional<Value>>& b) {
-  (void)domain;
+bool same_but_stance(const std::vector<std::optional<Value>>& a, const std::vector<std::optional<Value>>& b) {
   for (std::size_t v = 0; v < a.size(); ++v) {
     if (v == Domain::r) continue;
     if (v == Domain::g && !a[Domain::h]) continue;
@@ -55,7 +53,7 @@ std::size_t drop_stance_loops(Geometry& geo, const HumanoidDomain<Geometry>& dom
   auto& steps = plan.steps;
   for (std::size_t i = 0; i + 1 < states.size(); ++i) {
     for (std::size_t j = states.size() - 1; j > i + 1; --j) {
-      if (!same_but_stance(domain, states[i], states[j])) continue;
+      if (!same_but_stance<D>(states[i], states[j])) continue;
       bool only_walks = true;
       for (std::size_t k = i; k < j; ++k) only_walks = only_walks && is_walk(steps[k].template_id);
       if (only_walks) continue;  // already one walk once the planner joins consecutive walks
@@ -64,10 +62,8 @@ std::size_t drop_stance_loops(Geometry& geo, const HumanoidDomain<Geometry>& dom
       const std::size_t grasp = holding ? states[i][D::g]->id : 0;
       std::vector<task::ActionSpec<Value>> walk;
       if (from != to) {
-        std::vector<bool> fields_on(geo.field_count());
-        for (std::size_t m = 0; m < geo.field_count(); ++m) fields_on[m] = states[i][domain.f(m)]->id == 1;
         const Clock::time_point t0 = Clock::now();
-        auto waypoints = geo.plan_route_now(from, to, holding, grasp, fields_on, rng, stop);
+        auto waypoints = geo.plan_route_now(from, to, holding, grasp, domain.fields_on(states[i]), rng, stop);
         if (!waypoints) continue;
         auto& routes = geo.records().routes;
         routes.push_back(Route{from, to, holding, grasp, false, std::move(*waypoints), {}, seconds_since(t0)});

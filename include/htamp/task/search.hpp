@@ -358,11 +358,13 @@ class HbfSearch {
     ++stats_.generated;
     return static_cast<std::uint32_t>(nodes_.size() - 1);
   }
-  /// The path cost of `parent` extended by `via`.
-  double cost_through(std::uint32_t parent, const std::vector<ActionId>& via) const {
+  /// The path cost of `parent` extended by `via`; nullopt (counted) when it reaches cost_bound.
+  std::optional<double> cost_within_bound(std::uint32_t parent, const std::vector<ActionId>& via) {
     double g = nodes_[parent].g;
     for (ActionId a : via) g += graph_.actions()[a].bound_cost;
-    return g;
+    if (g < params_.cost_bound) return g;
+    ++stats_.pruned_by_cost;
+    return std::nullopt;
   }
 
   void report_progress(std::size_t open) {
@@ -477,13 +479,10 @@ class HbfSearch {
           ++stats_.duplicate_states;
           continue;
         }
-        const double g = cost_through(e.node, succ.via);
-        if (g >= params_.cost_bound) {
-          ++stats_.pruned_by_cost;
-          continue;
-        }
+        const std::optional<double> g = cost_within_bound(e.node, succ.via);
+        if (!g) continue;
         const int tier = succ.tier;
-        const std::uint32_t child = add_node(e.node, std::move(succ), g);
+        const std::uint32_t child = add_node(e.node, std::move(succ), *g);
         depth.push_back(depth[e.node] + 1);
         visited.emplace(nodes_[child].state, child);
         if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
@@ -537,16 +536,13 @@ class HbfSearch {
           break;
         }
         for (Successor& succ : ev.successors) {
-          const double g = cost_through(id, succ.via);
-          if (g >= params_.cost_bound) {
-            ++stats_.pruned_by_cost;
-            continue;
-          }
+          const std::optional<double> g = cost_within_bound(id, succ.via);
+          if (!g) continue;
           if (!seen.insert(succ.state).second) {
             ++stats_.duplicate_states;
             continue;
           }
-          const std::uint32_t child = add_node(id, std::move(succ), g);
+          const std::uint32_t child = add_node(id, std::move(succ), *g);
           if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
           queue.push_back(child);
         }

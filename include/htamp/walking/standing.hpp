@@ -213,16 +213,10 @@ class StandingPlanner {
   /// The whole check of one configuration against the current soles: stance (soles, balance,
   /// limits) and collisions (links vs world, self, held object).
   bool valid(const Eigen::Ref<const VectorX>& q) {
-    if (!proj_.check(q).ok()) return false;  // leaves FK of q in proj_.data()
-    return !collision::robot_in_collision(*backend_, std::span<const Isometry3>(proj_.data().world_T_frame),
-                                          std::span<const collision::ObjectId>(ignore_));
+    return proj_.check(q).ok() && collision_free();  // check() leaves FK of q in proj_.data()
   }
   /// valid() of a configuration project_state() just returned true for (no second FK pass).
-  bool valid_projected(const Eigen::Ref<const VectorX>& q) {
-    if (!proj_.check_projected(q).ok()) return false;
-    return !collision::robot_in_collision(*backend_, std::span<const Isometry3>(proj_.data().world_T_frame),
-                                          std::span<const collision::ObjectId>(ignore_));
-  }
+  bool valid_projected(const Eigen::Ref<const VectorX>& q) { return proj_.check_projected(q).ok() && collision_free(); }
 
   /// A standing trajectory q_from -> q_to with the soles of q_from fixed (q_to must have the same
   /// soles to the check's tolerance). Both ends must pass valid(). Straight projected path first,
@@ -313,6 +307,11 @@ class StandingPlanner {
     r.path.clear();
     r.projections = projections_;
     return r;
+  }
+  // The collision checks of the configuration whose FK proj_.data() holds.
+  bool collision_free() {
+    return !collision::robot_in_collision(*backend_, std::span<const Isometry3>(proj_.data().world_T_frame),
+                                          std::span<const collision::ObjectId>(ignore_));
   }
   std::string why(const Eigen::Ref<const VectorX>& q) {
     const ik::StanceReport rep = proj_.check(q);
