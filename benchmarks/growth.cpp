@@ -16,7 +16,10 @@
 // bound; the table marks a bound with >=). Then per family (and `all`) a least-squares fit of
 // median time against median plan length over the solved instances:
 // growth_<family>_{seconds_per_action,intercept_s,loglog_slope,fit_points} (a log-log slope
-// <= 1: time grows no faster than linearly in plan length).
+// <= 1: time grows no faster than linearly in plan length), and against the size (N or K)
+// growth_<family>_loglog_slope_size. Beside each instance's plan length, the fewest actions that
+// can solve it (growth_<instance>_min_plan_length, derived in min_plan_length) and the ratio
+// (..._length_over_min).
 
 #include <algorithm>
 #include <chrono>
@@ -136,6 +139,21 @@ io::Scenario gates_instance(int k) {
   s.objects = {block("green", "far", -0.15, 0.0, "green")};
   s.goal.objects = {{"green", "near"}};
   return s;
+}
+
+/// The fewest actions that can solve an instance, and why (printed under the table):
+///   blocks_n<N>: 4N + 2. Each blue block needs a Pick, a MoveHolding (A and B are 3.2 m apart) and
+///     a Place; the robot walks to A first (it starts 1.3 m from A's edge) and back to A after
+///     each blue block but the last (1 + (N - 1) Moves). blue_1's cross of red blocks
+///     keeps every hand away until one red block has been picked and placed: 2 more.
+///   gates_k<K>: 2K + 4. Each field closes the only way on and only its button, on the near side,
+///     opens it: (Move, PressDown) per gate, then Move to `far`, Pick, MoveHolding, Place.
+int min_plan_length(const std::string& family, int n) { return family == "blocks" ? 4 * n + 2 : 2 * n + 4; }
+const char* min_plan_length_rule(const std::string& family) {
+  return family == "blocks"
+             ? "blocks_n<N>: 4N + 2 = 1 Move to A, per blue block Pick + MoveHolding + Place, a Move back to A between "
+               "blue blocks (N - 1), and one red block of blue_1's cross picked and placed (2)"
+             : "gates_k<K>: 2K + 4 = (Move, PressDown) per gate, then Move, Pick, MoveHolding, Place";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -592,6 +610,9 @@ int main(int argc, char** argv) {
     bench::figure((key + "_median_s").c_str(), in.median_s());
     bench::figure((key + "_median_s_all_seeds").c_str(), bench::median(in.seconds_all));
     bench::figure((key + "_plan_length").c_str(), in.median_length());
+    bench::figure((key + "_min_plan_length").c_str(), min_plan_length(in.family, in.size));
+    if (in.solved > 0)
+      bench::figure((key + "_length_over_min").c_str(), in.median_length() / min_plan_length(in.family, in.size));
     bench::figure((key + "_samples").c_str(), bench::median(in.samples));
     bench::figure((key + "_route_calls").c_str(), bench::median(in.route_calls));
     bench::figure((key + "_expansions").c_str(), bench::median(in.expansions));
@@ -600,8 +621,8 @@ int main(int argc, char** argv) {
   }
 
   // The table (medians over the solved seeds; time limit per run: --time-limit).
-  std::printf("\n%-11s %8s %18s %10s %7s %8s %7s %10s %9s\n", "instance", "success", "time median (MAD)",
-              "all seeds", "length", "samples", "routes", "expansions", "ms/exp");
+  std::printf("\n%-11s %8s %18s %10s %7s %5s %8s %8s %7s %10s %9s\n", "instance", "success", "time median (MAD)",
+              "all seeds", "length", "min", "len/min", "samples", "routes", "expansions", "ms/exp");
   for (const Instance& in : instances) {
     char time[64] = "-", length[16] = "-", samples[16] = "-", routes[16] = "-", exps[16] = "-", per[16] = "-";
     if (in.solved > 0) {
@@ -617,12 +638,16 @@ int main(int argc, char** argv) {
     char all[32];
     const bool bound = in.trials - in.solved >= (in.trials + 1) / 2;
     std::snprintf(all, sizeof all, "%s%.2f s", bound ? ">=" : "", bench::median(in.seconds_all));
-    std::printf("%-11s %7.0f%% %18s %10s %7s %8s %7s %10s %9s\n", in.name.c_str(), 100.0 * in.solved / in.trials, time,
-                all, length, samples, routes, exps, per);
+    char ratio[16] = "-";
+    if (in.solved > 0) std::snprintf(ratio, sizeof ratio, "%.2f", in.median_length() / min_plan_length(in.family, in.size));
+    std::printf("%-11s %7.0f%% %18s %10s %7s %5d %8s %8s %7s %10s %9s\n", in.name.c_str(), 100.0 * in.solved / in.trials, time,
+                all, length, min_plan_length(in.family, in.size), ratio, samples, routes, exps, per);
   }
   for (const Instance& in : instances)
     if (!in.failures.empty())
       std::printf("  %s: %zu not solved (first: %s)\n", in.name.c_str(), in.failures.size(), in.failures.front().c_str());
+  std::printf("min: the fewest actions that can solve the instance\n");
+  for (const std::string& fam : families) std::printf("  %s\n", min_plan_length_rule(fam));
   std::printf("\n");
 
   // Least squares of median time against median plan length over the solved instances.
@@ -639,6 +664,15 @@ int main(int argc, char** argv) {
     bench::figure(("growth_" + fam + "_intercept_s").c_str(), f.b);
     if (f.log_ok) bench::figure(("growth_" + fam + "_loglog_slope").c_str(), f.slope);
     bench::figure(("growth_" + fam + "_fit_points").c_str(), static_cast<double>(f.points));
+    // Against the instance's size (blue blocks N, gates K): the slope the growth aim is stated in.
+    if (fam != "all") {
+      std::vector<double> lx, ly;
+      for (const Instance& in : instances)
+        if (in.family == fam && in.solved > 0 && in.median_s() > 0)
+          lx.push_back(std::log(static_cast<double>(in.size))), ly.push_back(std::log(in.median_s()));
+      double slope = 0, c = 0;
+      if (fit_line(lx, ly, slope, c)) bench::figure(("growth_" + fam + "_loglog_slope_size").c_str(), slope);
+    }
   }
 
   if (!svg_path.empty()) {

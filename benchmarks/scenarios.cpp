@@ -31,6 +31,7 @@
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/scenario_file.hpp"
 #include "instances.hpp"
+#include "support/plan_quality.hpp"
 #include "support/report.hpp"
 
 namespace {
@@ -63,6 +64,10 @@ struct Cell {
   std::vector<double> footsteps, steps_per_m, execution_s;  // plan quality
   std::vector<double> first_s, first_execution_s;            // the first plan (with --optimize)
   std::vector<double> overhead;  // planning time over the time of making the plan's own samples
+  // Walk quality (support/plan_quality.hpp): per plan, footsteps over the footstep bound, and the
+  // longest route over the lower bound of its ends; walking actions right after another, summed.
+  std::vector<double> footstep_ratio, route_ratio;
+  int walks_after_walks = 0;
 };
 
 /// The plan length of the paper's Fig. 10 (star roadmap), for the DRC-HUBO's scenarios.
@@ -136,6 +141,10 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         cell.footsteps.push_back(static_cast<double>(out.plan.footsteps.size()));
         if (const double m = route_metres(out.plan); m > 0) cell.steps_per_m.push_back(static_cast<double>(out.plan.footsteps.size()) / m);
         cell.execution_s.push_back(out.plan.stats.execution_time_s.value_or(0));
+        const bench::WalkQuality q = bench::walk_quality(sc, out.plan, robot.footstep_params());
+        cell.footstep_ratio.push_back(q.footstep_ratio());
+        cell.route_ratio.push_back(q.worst_route_ratio);
+        cell.walks_after_walks += q.walks_after_walks;
         if (out.sample_seconds > 0) cell.overhead.push_back(out.plan.stats.planning_time_s / out.sample_seconds);
         if (!out.improvements.empty()) {
           cell.first_s.push_back(out.improvements.front().seconds);
@@ -153,6 +162,10 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       bench::figure((key + "_footsteps_per_m").c_str(), bench::median(cell.steps_per_m));
       bench::figure((key + "_execution_s").c_str(), bench::median(cell.execution_s));
       bench::figure((key + "_search_overhead").c_str(), bench::median(cell.overhead));
+      bench::figure((key + "_footstep_ratio").c_str(), bench::median(cell.footstep_ratio));
+      bench::figure((key + "_footstep_ratio_max").c_str(), bench::max_of(cell.footstep_ratio));
+      bench::figure((key + "_route_ratio_max").c_str(), bench::max_of(cell.route_ratio));
+      bench::figure((key + "_walks_after_walks").c_str(), cell.walks_after_walks);
       if (set.optimize > 0) {
         bench::figure((key + "_first_s").c_str(), bench::median(cell.first_s));
         bench::figure((key + "_first_execution_s").c_str(), bench::median(cell.first_execution_s));
@@ -207,8 +220,12 @@ int main(int argc, char** argv) {
   // and the execution-time estimate (stats.execution_time_s).
   std::printf("\ntime: median (MAD) of every run, a failed run at the limit (%.0f s); the rest: of the solved runs\n",
               set.time_limit);
+  std::printf("steps/bound: median (max) over the plans of footsteps over the footstep bound (walking each route segment facing\n"
+              "along it, turning on the spot); route/lower: the largest route over the shortest path of the walking volume's\n"
+              "inscribed disc between its ends (benchmarks/support/plan_quality.hpp)\n");
   std::printf("%-8s %-8s %-9s %-6s %8s %18s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search", "success",
               "time median (MAD)", "plan length", "paper", "footsteps ms", "footsteps", "per m", "execution", "overhead");
+  std::printf(" %13s %13s", "steps/bound", "route/lower");
   if (set.optimize > 0) std::printf(" %16s %14s", "first plan after", "its execution");
   std::printf("\n");
   for (const Cell& c : cells) {
@@ -225,6 +242,8 @@ int main(int argc, char** argv) {
     std::printf("%-8s %-8s %-9s %-6s %7.0f%% %18s %12s %6s %14s %10s %8s %11s %9s", c.robot.c_str(), c.scenario.c_str(),
                 c.strategy.c_str(), c.search.c_str(), 100.0 * c.solved / c.trials, time, length,
                 paper_length(c.robot, c.scenario), steps, nsteps, per_m, exec, over);
+    if (c.solved > 0)
+      std::printf(" %6.2f (%4.2f) %6.2f", bench::median(c.footstep_ratio), bench::max_of(c.footstep_ratio), bench::max_of(c.route_ratio));
     if (set.optimize > 0 && !c.first_s.empty())
       std::printf(" %14.2f s %12.0f s", bench::median(c.first_s), bench::median(c.first_execution_s));
     std::printf("\n");

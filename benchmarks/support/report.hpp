@@ -69,6 +69,9 @@ inline double quantile(std::vector<double> v, double p) {
   return v[k];
 }
 
+/// The largest value; -1 for an empty sample.
+inline double max_of(const std::vector<double>& v) { return v.empty() ? -1.0 : *std::max_element(v.begin(), v.end()); }
+
 /// Median absolute deviation from the median; -1 for an empty sample.
 inline double mad(const std::vector<double>& v) {
   if (v.empty()) return -1.0;

@@ -56,6 +56,38 @@ TEST_CASE("footsteps sidestep, turn and walk backwards within limits", "[walking
   }
 }
 
+TEST_CASE("a segment that turns while it translates is sized for its most sideways heading", "[walking][footsteps]") {
+  const FootstepParams p = drchubo::footstep_params();  // 0.15 forward, 0.12 back, 0.025 sideways, 0.2 rad
+  // 1 m along +x while the heading turns from 0 to pi: halfway the robot walks sideways, so the
+  // segment takes 1 / 0.025 = 40 increments (in its start frame alone it looks like 16).
+  const Pose2 a{0, 0, 0}, b{1.0, 0, pi - 1e-3};
+  CHECK(centre_increments(a, b, p) == 40);
+  CHECK(centre_increments(a, a, p) == 0);
+  CHECK(centre_increments(a, {0, 0, 1.0}, p) == 5);                    // a turn on the spot: 1 / 0.2
+  CHECK(centre_increments(a, {1.5, 0, 0}, p) == 10);                   // straight ahead
+  CHECK(centre_increments(a, {-1.2, 0, 0}, p) == 10);                  // straight back
+  CHECK(centre_increments({0, 0, pi / 2}, {0.5, 0, pi / 2}, p) == 20);  // sideways, heading across +-pi/2
+  // The footstep planner takes exactly these increments (no re-densified retry): 40, then square up.
+  const std::vector<Pose2> route{a, b};
+  const auto r = plan_footsteps(route, p, always_clear);
+  require_valid_walk(p, route, r);
+  CHECK(r.steps.size() == 41);
+}
+
+TEST_CASE("only the segment whose steps break a limit is walked in more increments", "[walking][footsteps]") {
+  const FootstepParams p = drchubo::footstep_params();
+  // 1.5 m straight ahead, then 0.15 m while turning 0.875 rad: in its 6 increments the soles of the
+  // turn meet, in 12 they do not (a turn from a plan of the blocks scenario).
+  const Pose2 s1{0.616, 0.716, -2.449}, s2{0.707, 0.597, -1.574};
+  const Pose2 s0{s1.x - 1.5 * std::cos(s1.yaw), s1.y - 1.5 * std::sin(s1.yaw), s1.yaw};
+  REQUIRE(centre_increments(s0, s1, p) == 10);
+  REQUIRE(centre_increments(s1, s2, p) == 6);
+  const std::vector<Pose2> route{s0, s1, s2};
+  const auto r = plan_footsteps(route, p, always_clear);
+  require_valid_walk(p, route, r);
+  CHECK(r.steps.size() == 23);  // 10 + 2 x 6, then square up; the whole route twice over took 33
+}
+
 TEST_CASE("a footprint that is not clear fails with its step named", "[walking][footsteps]") {
   FootstepParams p = drchubo::footstep_params();
   const std::vector<Pose2> route{{0, 0, 0}, {2.0, 0, 0}};

@@ -287,6 +287,27 @@ TEMPLATE_TEST_CASE("the star roadmap answers from its edges and keeps routes cle
   CHECK(planner.roadmap_size() == 0);
 }
 
+TEMPLATE_TEST_CASE("two stances behind a wall from the star's centre are joined straight", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  // A wall from the south side to y = 3.4 between the centre (west) and two stances 1.1 m apart
+  // (east): the star's path runs round the wall's end to the centre and back. Without random
+  // shortcuts (which may or may not find the way back), the waypoint reduction must join them.
+  b.add_object("wall", col::Box{Vector3(0.2, 3.4, 2.0)}, at(4.0, 1.7, 1.0));
+  RouteParams rp;
+  rp.shortcut_attempts = 0;
+  RoutePlanner<TestType> planner(b, drchubo_volume(), room, rp);
+  Rng rng(3);
+  std::vector<Pose2> route;
+  const Pose2 centre{1.0, 1.0, 0.0}, from{6.0, 1.0, 0.0}, to{7.0, 1.5, 0.0};
+  const auto r = planner.plan_via_star(centre, from, to, StopCondition::after_iterations(20000), rng, route);
+  REQUIRE(r.solved());
+  require_route_clear(b, drchubo_volume(), room, route);
+  double metres = 0;
+  for (std::size_t i = 1; i < route.size(); ++i) metres += std::hypot(route[i].x - route[i - 1].x, route[i].y - route[i - 1].y);
+  CHECK(metres < 1.2 * std::hypot(to.x - from.x, to.y - from.y));
+}
+
 TEST_CASE("repeated route queries do not allocate after warm-up", "[walking][route]") {
   backends::PrimitiveBackend b;
   furnish(b);

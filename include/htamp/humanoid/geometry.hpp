@@ -487,12 +487,28 @@ class HumanoidGeometry {
     return joined;
   }
 
-  /// A route of the final plan walked as the robot walks (RoutePlanner::walk_forward) in the world
-  /// as it is then (`fields_on`, the held object's volume when holding): facing along its segments
-  /// where that takes fewer steps. The route as it is where nothing is saved.
-  std::vector<Pose2> walk_forward(std::vector<Pose2> route, bool holding, std::size_t grasp,
-                                  const std::vector<bool>& fields_on) {
-    in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) { return planner.walk_forward(route); });
+  /// A route of the final plan, planned again from end to end in the world as it is then
+  /// (`fields_on`, the held object's volume when holding) by RRT-connect and its shortcuts, `tries`
+  /// times, each walked facing where it goes (RoutePlanner::walk_forward); the one of these and
+  /// `route` with the fewest footstep increments is returned. A search route came through the star
+  /// roadmap's centre, or was planned with other fields on, so it may go round an obstacle the
+  /// long way.
+  std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
+                             Rng& rng, int tries = 2) {
+    if (route.size() < 2) return route;
+    in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) {
+      planner.walk_forward(route);
+      double best = planner.route_steps(route);
+      std::vector<Pose2> alt;
+      for (int k = 0; k < tries; ++k) {
+        const walking::RouteResult r =
+            planner.plan(route.front(), route.back(), StopCondition::after_iterations(params_.route_iterations), rng, alt);
+        if (!r.solved()) continue;
+        planner.walk_forward(alt);
+        if (const double c = planner.route_steps(alt); c < best) best = c, route = alt;
+      }
+      return true;
+    });
     return route;
   }
 

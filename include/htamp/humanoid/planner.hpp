@@ -176,14 +176,16 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
           return "internal: unknown action template";
       }
     }
-    // Each walk of the final plan walked facing where it goes, where that takes fewer steps.
+    // Each walk of the final plan walked facing where it goes, where that takes fewer steps, and
+    // planned again from end to end in the world as it is then, kept where that takes fewer.
     for (std::size_t k = 0; k < into.actions.size(); ++k) {
       const auto& spec = tp.steps[first_step[k]];
       if (!is_walk(spec.template_id)) continue;
       const bool holding = spec.template_id == move_holding_template;
       const Route& route = rec.routes[spec.args[holding ? 4 : 2].id];
       std::vector<Pose2>& walked = *io::route_of(into.actions[k]);
-      walked = geo.walk_forward(std::move(walked), holding, route.grasp, fields_on_before(first_step[k]));
+      const std::vector<bool> fields_on = fields_on_before(first_step[k]);
+      walked = geo.reroute(std::move(walked), holding, route.grasp, fields_on, rng);
     }
     // Footsteps: the paper's post-processing, for the final plan's routes only.
     const Clock::time_point tf = Clock::now();

@@ -3,6 +3,7 @@
 // planned for the walking swept volume, which covers both feet in every phase of the gait, so a
 // route that clears the world admits this footstep sequence; each footprint is still checked.
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -78,6 +79,41 @@ inline Pose2 foot_pose(const FootstepParams& p, Foot foot, const Pose2& base) {
   return base * Pose2{0.0, foot == Foot::left ? 0.5 * p.stance_width : -0.5 * p.stance_width, 0.0};
 }
 
+/// The fewest equal centre increments from a to b (translation and heading interpolated linearly)
+/// each within the step limits in the frame of the centre it starts from: forward (or backward)
+/// and sideways advance, and turn. A segment that translates while it turns is walked partly
+/// sideways, so its count is sized for the worst heading along it, not only a's; 0 between equal
+/// poses. The footstep planner takes these increments, and the route planner costs walks by them.
+inline int centre_increments(const Pose2& a, const Pose2& b, double forward, double backward, double lateral,
+                             double turn) {
+  const double dx = b.x - a.x, dy = b.y - a.y, d = std::hypot(dx, dy);
+  const double dyaw = angle_difference(a.yaw, b.yaw);
+  if (d < 1e-9 && std::abs(dyaw) < 1e-9) return 0;
+  double n = std::abs(dyaw) / turn;
+  if (d >= 1e-9) {
+    // The travel direction relative to the heading, psi = phi - theta, over theta in [a, b]: the
+    // extremes of cos and |sin| lie at the ends of that interval or at multiples of pi/2 in it.
+    const double phi = std::atan2(dy, dx);
+    const double hi = wrap_angle(phi - a.yaw), lo = hi - dyaw;
+    const double from = std::min(lo, hi), to = std::max(lo, hi);
+    double fwd = 0, bwd = 0, side = 0;
+    const auto at = [&](double psi) {
+      const double c = std::cos(psi), s = std::abs(std::sin(psi));
+      fwd = std::max(fwd, c);
+      bwd = std::max(bwd, -c);
+      side = std::max(side, s);
+    };
+    at(from);
+    at(to);
+    for (double m = std::ceil(from / (0.5 * pi)); m * 0.5 * pi < to; m += 1) at(m * 0.5 * pi);
+    n = std::max({n, d * fwd / forward, d * bwd / backward, d * side / lateral});
+  }
+  return std::max(1, static_cast<int>(std::ceil(n - 1e-9)));
+}
+inline int centre_increments(const Pose2& a, const Pose2& b, const FootstepParams& p) {
+  return centre_increments(a, b, p.max_forward, p.max_backward, p.max_lateral, p.max_turn);
+}
+
 struct FootstepResult {
   std::vector<Footstep> steps;  ///< in walking order; ends with both feet squared up at the goal
   std::string failure;          ///< empty on success: names the step and what it hit
@@ -122,54 +158,8 @@ inline std::string check_step(const FootstepParams& p, const Footstep& stance, c
 }
 
 namespace detail_footsteps {
-template <class FootprintClear>
-FootstepResult walk(const std::vector<Pose2>& route, const FootstepParams& p, int density,
-                    FootprintClear& footprint_clear) {
-  FootstepResult out;
-  if (route.size() < 2) return out;
-  // Centre poses: route densified so that consecutive centres are one step apart at most.
-  std::vector<Pose2> centres{route.front()};
-  for (std::size_t i = 1; i < route.size(); ++i) {
-    const Pose2 a = route[i - 1], b = route[i];
-    const Pose2 rel = a.inverse() * b;
-    const double fwd_limit = rel.x >= 0 ? p.max_forward : p.max_backward;
-    const double n = std::max({std::abs(rel.x) / fwd_limit, std::abs(rel.y) / p.max_lateral,
-                               std::abs(angle_difference(a.yaw, b.yaw)) / p.max_turn});
-    const int k = density * std::max(1, static_cast<int>(std::ceil(n - 1e-9)));
-    for (int j = 1; j <= k; ++j) {
-      const double t = static_cast<double>(j) / k;
-      centres.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
-                         wrap_angle(a.yaw + t * angle_difference(a.yaw, b.yaw))});
-    }
-  }
-  // Lead with the foot on the side the first move goes toward (a sidestep left starts left).
-  const Pose2 first = centres.front().inverse() * centres[1];
-  Foot swing = (first.y > 1e-6 || (std::abs(first.y) <= 1e-6 && first.yaw >= 0)) ? Foot::left
-                                                                                 : Foot::right;
-  const Foot stance = swing == Foot::left ? Foot::right : Foot::left;
-  Footstep previous{stance, foot_pose(p, stance, centres.front())};
-  const auto place = [&](Foot foot, const Pose2& centre) -> bool {
-    const Footstep step{foot, foot_pose(p, foot, centre)};
-    const std::string where = "footstep " + std::to_string(out.steps.size()) + " (" +
-                              foot_name(foot) + "): ";
-    if (std::string why = check_step(p, previous, step); !why.empty()) {
-      out.failure = where + why;
-      return false;
-    }
-    if (!footprint_clear(foot, step.pose)) {
-      out.failure = where + "footprint not clear";
-      return false;
-    }
-    out.steps.push_back(step);
-    previous = step;
-    return true;
-  };
-  for (std::size_t i = 1; i < centres.size(); ++i) {
-    if (!place(swing, centres[i])) return out;
-    swing = swing == Foot::left ? Foot::right : Foot::left;
-  }
-  place(swing, centres.back());  // square up
-  return out;
+inline Pose2 along(const Pose2& a, const Pose2& b, double t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrap_angle(a.yaw + t * angle_difference(a.yaw, b.yaw))};
 }
 }  // namespace detail_footsteps
 
@@ -177,24 +167,70 @@ FootstepResult walk(const std::vector<Pose2>& route, const FootstepParams& p, in
 /// squared up). `footprint_clear(foot, sole_pose)` says whether a sole rectangle at that pose is
 /// inside the room and clear of obstacles and enabled force fields.
 ///
-/// The stance centre advances along each segment in increments within the step limits
-/// (translation in the heading frame, turn); at each increment the trailing foot swings to its
-/// side of the new centre; at the end the trailing foot squares up beside the other.
+/// The stance centre advances along each segment in equal increments within the step limits
+/// (centre_increments); at each increment the trailing foot swings to its side of the new centre;
+/// at the end the trailing foot squares up beside the other. The feet stand half the stance width
+/// beside the centre, so where the heading turns a foot's step differs a little from its centre's
+/// (on a turn the soles may meet): a segment whose steps break a limit is walked again in twice,
+/// three, four times as many increments before the route is declared infeasible; the other
+/// segments keep theirs.
 template <class FootprintClear>
 FootstepResult plan_footsteps(const std::vector<Pose2>& route, const FootstepParams& p,
                               FootprintClear&& footprint_clear) {
-  // The increments are sized by the limits in each segment's start frame; while the heading turns
-  // along a segment the local sidestep drifts, so a walk that breaks a step limit is re-densified
-  // (twice, three, four times as many increments) before it is declared infeasible.
   FootstepResult out;
   if (std::string why = footstep_params_problem(p); !why.empty()) {
     out.failure = "footstep parameters: " + why;
     return out;
   }
-  for (int density = 1; density <= 4; ++density) {
-    out = detail_footsteps::walk(route, p, density, footprint_clear);
-    if (out.ok() || out.failure.find("footprint") != std::string::npos) break;
+  if (route.size() < 2) return out;
+  // Lead with the foot on the side the first move goes toward (a sidestep left starts left).
+  std::size_t first = 1;
+  while (first + 1 < route.size() && centre_increments(route[first - 1], route[first], p) == 0) ++first;
+  const int n0 = std::max(1, centre_increments(route[first - 1], route[first], p));
+  const Pose2 lead = route.front().inverse() * detail_footsteps::along(route[first - 1], route[first], 1.0 / n0);
+  Foot swing = (lead.y > 1e-6 || (std::abs(lead.y) <= 1e-6 && lead.yaw >= 0)) ? Foot::left : Foot::right;
+  const Foot stance = swing == Foot::left ? Foot::right : Foot::left;
+  Footstep previous{stance, foot_pose(p, stance, route.front())};
+  bool footprint = false;
+  const auto place = [&](Foot foot, const Pose2& centre) -> bool {
+    const Footstep step{foot, foot_pose(p, foot, centre)};
+    const std::string where = "footstep " + std::to_string(out.steps.size()) + " (" + foot_name(foot) + "): ";
+    if (std::string why = check_step(p, previous, step); !why.empty()) {
+      out.failure = where + why;
+      return false;
+    }
+    if (!footprint_clear(foot, step.pose)) {
+      out.failure = where + "footprint not clear";
+      footprint = true;
+      return false;
+    }
+    out.steps.push_back(step);
+    previous = step;
+    return true;
+  };
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    const Pose2 a = route[i - 1], b = route[i];
+    const int base = centre_increments(a, b, p);
+    if (base == 0) continue;
+    const std::size_t size0 = out.steps.size();
+    const Footstep previous0 = previous;
+    const Foot swing0 = swing;
+    bool ok = false;
+    for (int density = 1; density <= 4 && !ok && !footprint; ++density) {
+      out.steps.resize(size0);
+      previous = previous0;
+      swing = swing0;
+      const int k = density * base;
+      ok = true;
+      for (int j = 1; j <= k && ok; ++j) {
+        ok = place(swing, detail_footsteps::along(a, b, static_cast<double>(j) / k));
+        swing = swing == Foot::left ? Foot::right : Foot::left;
+      }
+    }
+    if (!ok) return out;
+    out.failure.clear();
   }
+  place(swing, route.back());  // square up
   return out;
 }
 

@@ -34,6 +34,7 @@
 #include "htamp/planning/rrt/rrt_connect.hpp"
 #include "htamp/planning/simplify.hpp"
 #include "htamp/planning/spaces/se2_space.hpp"
+#include "htamp/walking/footsteps.hpp"
 #include "htamp/walking/walking_volume.hpp"
 
 namespace htamp::walking {
@@ -303,7 +304,6 @@ class RoutePlanner {
         if (i == 0) break;
       }
     }
-    const double after = cost[n - 1];
     std::vector<std::size_t> chain;
     for (std::size_t j = n - 1; j > 0; j = from[j]) chain.push_back(j);
     std::vector<Pose2>& out = m.walked;
@@ -330,9 +330,32 @@ class RoutePlanner {
       r = e + 1;
     }
     out.resize(w);
+    // A waypoint whose neighbours a valid motion of no more steps joins goes: a step out and back
+    // where the walk before it already turned, a turn split in two.
+    for (std::size_t k = 1; k + 1 < out.size();) {
+      if (steps(out[k - 1], out[k + 1]) <= steps(out[k - 1], out[k]) + steps(out[k], out[k + 1]) &&
+          m.validator.check_motion(out[k - 1], out[k + 1])) {
+        out.erase(out.begin() + static_cast<std::ptrdiff_t>(k));
+        if (k > 1) --k;
+      } else {
+        ++k;
+      }
+    }
+    double after = 0;
+    for (std::size_t k = 1; k < out.size(); ++k) after += steps(out[k - 1], out[k]);
     if (!(after < before) || !check_route(out)) return 0;
     route.assign(out.begin(), out.end());
     return before - after;
+  }
+
+  /// The footstep planner's centre increments over `route` (walking/footsteps.hpp); 0 without
+  /// step limits (RouteParams).
+  double route_steps(const std::vector<Pose2>& route) const {
+    const RouteParams& p = params_;
+    if (!(p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0)) return 0;
+    double n = 0;
+    for (std::size_t k = 1; k < route.size(); ++k) n += steps(route[k - 1], route[k]);
+    return n;
   }
 
   /// Shortens a route that passes the edge check in this planner's world and volume, as plan()
@@ -414,21 +437,22 @@ class RoutePlanner {
     return found;
   }
 
-  /// Centre increments the footstep planner takes from a to b (walking/footsteps.hpp): the largest
-  /// of forward (or backward), sideways and turning distance over its limit, at least one; none
-  /// between equal poses.
+  /// Centre increments the footstep planner takes from a to b (walking/footsteps.hpp).
   double steps(const Pose2& a, const Pose2& b) const {
-    const Pose2 rel = a.inverse() * b;
-    const double turn = std::abs(angle_difference(a.yaw, b.yaw));
-    if (std::hypot(rel.x, rel.y) < 1e-9 && turn < 1e-9) return 0;
-    const double n = std::max({std::abs(rel.x) / (rel.x >= 0 ? params_.forward_step : params_.backward_step),
-                               std::abs(rel.y) / params_.lateral_step, turn / params_.turn_step});
-    return std::max(1.0, std::ceil(n - 1e-9));
+    return centre_increments(a, b, params_.forward_step, params_.backward_step, params_.lateral_step, params_.turn_step);
   }
 
   // Reduction, shortcuts, reduction, then the re-check of the final route.
   void finish(RouteResult& st, Rng& rng, const StopCondition& stop) {
     Impl& m = *impl_;
+    // The straight walk first: a star path runs through the centre, and the greedy reduction from
+    // the start never tries the ends together, so two stances a step apart at one table were
+    // joined by a walk out to the centre and back.
+    if (m.path.size() > 2 && m.validator.check_motion(m.path.front(), m.path.back())) {
+      st.removed_vertices += m.path.size() - 2;
+      m.path[1] = m.path.back();
+      m.path.resize(2);
+    }
     st.removed_vertices += plan::reduce_vertices(m.space, m.validator, m.path);
     // Shortcuts stop only when cancelled, never on the clock: a seeded route repeats exactly. The
     // planner's own scratch (m.cum) keeps them allocation-free once it has its capacity.

@@ -1,0 +1,221 @@
+#pragma once
+// Two yardsticks for a plan's walks, computed by the benchmarks from the scenario and the plan file
+// alone (none of the planner's own geometry), so that they judge the planner rather than echo it:
+//  - footstep_bound(route): the footsteps of walking the route's polyline as a humanoid walks it:
+//    for each segment, turn on the spot to face along it (or straight away from it, stepping
+//    backwards, whichever is fewer steps), walk it in full steps, and at the end turn to the
+//    route's final heading and square up. A plan's footsteps over the sum of its routes' bounds
+//    says how much it sidesteps and shuffles.
+//  - shortest_disc_route(from, to): a lower bound on the length of any walkable route between two
+//    stances: the shortest path of the disc inscribed in the walking volume (about the base frame)
+//    among the footprints of the obstacles, tables and the force fields on at that point of the
+//    plan, inside the room. Each footprint grown by the disc is replaced by a polygon inscribed in
+//    it (a subset), so the visibility-graph path is never longer than the true shortest one.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <vector>
+
+#include "htamp/core/angles.hpp"
+#include "htamp/core/pose.hpp"
+#include "htamp/io/plan.hpp"
+#include "htamp/io/replay.hpp"
+#include "htamp/io/scenario.hpp"
+#include "htamp/walking/footsteps.hpp"
+
+namespace htamp::bench {
+
+/// Footsteps of walking `route` facing along each segment (or away from it), turning on the spot
+/// between segments and to the final heading, plus the step that squares the feet up.
+inline double footstep_bound(const std::vector<htamp::Pose2>& route, const htamp::walking::FootstepParams& p) {
+  using htamp::angle_difference;
+  if (route.size() < 2) return 0;
+  // Per heading choice (0 facing along the segment, 1 facing away) the fewest steps so far.
+  std::array<double, 2> best{0, std::numeric_limits<double>::infinity()};
+  std::array<double, 2> heading{route.front().yaw, route.front().yaw};
+  bool moved = false;
+  const auto turn_steps = [&](double a, double b) { return std::ceil(std::abs(angle_difference(a, b)) / p.max_turn - 1e-9); };
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    const double dx = route[i].x - route[i - 1].x, dy = route[i].y - route[i - 1].y, d = std::hypot(dx, dy);
+    if (d < 1e-6) continue;
+    const double along = std::atan2(dy, dx);
+    const std::array<double, 2> face{along, htamp::wrap_angle(along + htamp::pi)};
+    const std::array<double, 2> walk{std::ceil(d / p.max_forward - 1e-9), std::ceil(d / p.max_backward - 1e-9)};
+    std::array<double, 2> next{};
+    for (int k = 0; k < 2; ++k) {
+      next[k] = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < (moved ? 2 : 1); ++j)
+        next[k] = std::min(next[k], best[j] + turn_steps(heading[j], face[k]) + walk[k]);
+    }
+    best = next;
+    heading = face;
+    moved = true;
+  }
+  if (!moved) return turn_steps(route.front().yaw, route.back().yaw) + 1;
+  return std::min(best[0] + turn_steps(heading[0], route.back().yaw), best[1] + turn_steps(heading[1], route.back().yaw)) + 1;
+}
+
+namespace detail_quality {
+using V2 = htamp::Vector2;
+inline double cross(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// A convex polygon, counter-clockwise.
+using Polygon = std::vector<V2>;
+
+/// The footprint rectangle grown by r, as a polygon inscribed in the rounded rectangle: each corner
+/// arc by the chords through 4 points on it (so the polygon lies inside the true grown footprint).
+inline Polygon grown(const htamp::io::Rect2& rect, double r) {
+  Polygon out;
+  const V2 ax = rect.axis_x(), ay = rect.axis_y(), c = rect.center();
+  const double hx = rect.half.x(), hy = rect.half.y();
+  const std::array<std::array<double, 2>, 4> corners{{{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}}};
+  for (int k = 0; k < 4; ++k) {
+    const double a0 = k * 0.5 * htamp::pi;  // the arc of corner k spans [a0, a0 + pi/2] in the rectangle's frame
+    for (int j = 0; j <= 3; ++j) {
+      const double a = a0 + j * htamp::pi / 6;
+      const double u = corners[static_cast<std::size_t>(k)][0] + r * std::cos(a);
+      const double v = corners[static_cast<std::size_t>(k)][1] + r * std::sin(a);
+      out.push_back(c + u * ax + v * ay);
+    }
+  }
+  return out;
+}
+
+/// The segment a -> b passes through the polygon's interior over more than `eps` of its length.
+inline bool crosses(const Polygon& poly, const V2& a, const V2& b, double eps = 1e-6) {
+  const V2 d = b - a;
+  double t0 = 0, t1 = 1;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const V2 e = poly[(i + 1) % poly.size()] - poly[i];
+    // Inside is to the left of each edge: cross(e, x - p) > 0.
+    const double num = cross(e, a - poly[i]), den = cross(e, d);
+    if (std::abs(den) < 1e-15) {
+      if (num <= 1e-12 * e.norm()) return false;  // parallel and outside (or on) this edge
+      continue;
+    }
+    const double t = -num / den;
+    if (den > 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t1 - t0 <= 0) return false;
+  }
+  return (t1 - t0) * d.norm() > eps;
+}
+}  // namespace detail_quality
+
+/// The shortest path of a disc of radius `r` from `from` to `to` (planar) among the footprints of
+/// the world in state `w` (obstacles, tables, enabled force fields), its centre inside the room
+/// shrunk by r; a lower bound on any walkable route's planar length. Infinity when none exists
+/// in the visibility graph.
+inline double shortest_disc_route(const htamp::io::Scenario& sc, const htamp::io::WorldState& w, double r,
+                                  const htamp::Pose2& from, const htamp::Pose2& to) {
+  using namespace detail_quality;
+  std::vector<Polygon> obstacles;
+  const auto add = [&](const htamp::io::BoxSpec& b) {
+    htamp::io::Rect2 rect;
+    rect.pose = b.pose;
+    rect.half = 0.5 * b.size.head<2>();
+    obstacles.push_back(grown(rect, r));
+  };
+  for (const auto& o : sc.obstacles) add(o);
+  for (const auto& t : sc.tables) add(t);
+  for (const auto& f : sc.force_fields)
+    if (auto it = w.force_fields.find(f.name); it != w.force_fields.end() && it->second) {
+      htamp::io::Rect2 rect;
+      rect.pose = f.pose;
+      rect.half = 0.5 * f.size.head<2>();
+      obstacles.push_back(grown(rect, r));
+    }
+  const double x0 = sc.room.min.x() + r, x1 = sc.room.max.x() - r, y0 = sc.room.min.y() + r, y1 = sc.room.max.y() - r;
+  std::vector<V2> nodes{V2(from.x, from.y), V2(to.x, to.y)};
+  const auto inside_any = [&](const V2& q) {
+    for (const Polygon& poly : obstacles) {
+      bool in = true;
+      for (std::size_t i = 0; i < poly.size() && in; ++i)
+        in = cross(poly[(i + 1) % poly.size()] - poly[i], q - poly[i]) > 1e-9;
+      if (in) return true;
+    }
+    return false;
+  };
+  for (const Polygon& poly : obstacles)
+    for (const V2& q : poly)
+      if (q.x() >= x0 && q.x() <= x1 && q.y() >= y0 && q.y() <= y1 && !inside_any(q)) nodes.push_back(q);
+  const auto visible = [&](const V2& a, const V2& b) {
+    for (const Polygon& poly : obstacles)
+      if (crosses(poly, a, b)) return false;
+    return true;
+  };
+  // Dijkstra over the visibility graph, edges tested when a node is settled.
+  const std::size_t n = nodes.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<char> done(n, 0);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[0] = 0;
+  open.push({0, 0});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (done[i]) continue;
+    done[i] = 1;
+    if (i == 1) return d;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (done[j]) continue;
+      const double nd = d + (nodes[j] - nodes[i]).norm();
+      if (nd < dist[j] && visible(nodes[i], nodes[j])) {
+        dist[j] = nd;
+        open.push({nd, j});
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+/// Planar length of a route (m).
+inline double planar_length(const std::vector<htamp::Pose2>& r) {
+  double m = 0;
+  for (std::size_t i = 1; i < r.size(); ++i) m += std::hypot(r[i].x - r[i - 1].x, r[i].y - r[i - 1].y);
+  return m;
+}
+
+/// What the yardsticks say of one plan.
+struct WalkQuality {
+  double footsteps = 0, footstep_bound = 0;  ///< the plan's footsteps, and the sum of its routes' bounds
+  double route_metres = 0;
+  double worst_route_ratio = 0;     ///< the largest route length over its lower bound (routes > 5 cm)
+  int walks_after_walks = 0;        ///< walking actions that directly follow another
+  double footstep_ratio() const { return footstep_bound > 0 ? footsteps / footstep_bound : 0; }
+};
+
+/// The inscribed disc of the plan's walking geometry about the base frame.
+inline double inscribed_radius(const htamp::io::WalkingGeometry& g) {
+  if (g.radius) return *g.radius;
+  if (g.box) return 0.5 * std::min((*g.box)[0], (*g.box)[1]);
+  return 0;
+}
+
+inline WalkQuality walk_quality(const htamp::io::Scenario& sc, const htamp::io::Plan& plan,
+                                const htamp::walking::FootstepParams& p) {
+  WalkQuality q;
+  q.footsteps = static_cast<double>(plan.footsteps.size());
+  const std::vector<htamp::io::WorldState> states = htamp::io::states_along(sc, plan);
+  const double r = inscribed_radius(plan.walking_geometry);
+  bool previous_walk = false;
+  for (std::size_t i = 0; i < plan.actions.size(); ++i) {
+    const std::vector<htamp::Pose2>* route = htamp::io::route_of(plan.actions[i]);
+    if (route && previous_walk) ++q.walks_after_walks;
+    previous_walk = route != nullptr;
+    if (!route || route->size() < 2) continue;
+    q.footstep_bound += footstep_bound(*route, p);
+    const double len = planar_length(*route);
+    q.route_metres += len;
+    if (len < 0.05) continue;
+    const double lower = shortest_disc_route(sc, states[i], r, route->front(), route->back());
+    if (lower > 1e-9 && std::isfinite(lower)) q.worst_route_ratio = std::max(q.worst_route_ratio, len / lower);
+  }
+  return q;
+}
+
+}  // namespace htamp::bench
