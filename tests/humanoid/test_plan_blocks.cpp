@@ -111,15 +111,14 @@ TEST_CASE("blocks: planned in the primitive backend and in FCL's own narrow phas
   CHECK(fastest_calls.load() == 0);
 }
 
-// Seed 29's search puts a block down and picks it up again with the same grasp, only walking in
-// between (a loop but for where the robot stands; which seed does depends on the search and the
-// route planner: htamp-plan prints "shortened" for such a plan). The planner drops such stretches for one walk
+// Seed 3's search puts blue_2 down and picks it up again with the same grasp, only walking in
+// between (a loop but for where the robot stands). The planner drops such stretches for one walk
 // (humanoid/shorten.hpp): the plan it returns passes the validator and has no stretch that leaves
 // the world, the hand and the grasp as they were.
 TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp is dropped", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   humanoid::PlannerOptions options;
-  options.seed = 29;
+  options.seed = 3;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
   INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);

@@ -287,7 +287,7 @@ TEMPLATE_TEST_CASE("the star roadmap answers from its edges and keeps routes cle
   CHECK(planner.roadmap_size() == 0);
 }
 
-TEMPLATE_TEST_CASE("two stances behind a wall from the star's centre are joined straight", "[walking][route]",
+TEMPLATE_TEST_CASE("a star answer between two stances behind a wall is shortened to the straight walk", "[walking][route]",
                    backends::PrimitiveBackend, backends::FclBackend) {
   TestType b;
   // A wall from the south side to y = 3.4 between the centre (west) and two stances 1.1 m apart
@@ -302,7 +302,9 @@ TEMPLATE_TEST_CASE("two stances behind a wall from the star's centre are joined 
   const Pose2 centre{1.0, 1.0, 0.0}, from{6.0, 1.0, 0.0}, to{7.0, 1.5, 0.0};
   const auto r = planner.plan_via_star(centre, from, to, StopCondition::after_iterations(20000), rng, route);
   REQUIRE(r.solved());
+  REQUIRE(planner.shorten(route, rng).solved());
   require_route_clear(b, drchubo_volume(), room, route);
+  CHECK(route.size() == 2);
   double metres = 0;
   for (std::size_t i = 1; i < route.size(); ++i) metres += std::hypot(route[i].x - route[i - 1].x, route[i].y - route[i - 1].y);
   CHECK(metres < 1.2 * std::hypot(to.x - from.x, to.y - from.y));

@@ -487,16 +487,17 @@ class HumanoidGeometry {
     return joined;
   }
 
-  /// A route of the final plan, planned again from end to end in the world as it is then
-  /// (`fields_on`, the held object's volume when holding) by RRT-connect and its shortcuts, `tries`
-  /// times, each walked facing where it goes (RoutePlanner::walk_forward); the one of these and
-  /// `route` with the fewest footstep increments is returned. A search route came through the star
+  /// A route of the final plan, shortened (RoutePlanner::shorten: straight where it can be) and
+  /// planned again from end to end in the world as it is then (`fields_on`, the held object's
+  /// volume when holding) by RRT-connect and its shortcuts, `tries` times, each walked facing where
+  /// it goes (RoutePlanner::walk_forward); the one with the fewest footstep increments is returned. A search route came through the star
   /// roadmap's centre, or was planned with other fields on, so it may go round an obstacle the
   /// long way.
   std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
                              Rng& rng, int tries = 2) {
     if (route.size() < 2) return route;
     in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) {
+      planner.shorten(route, rng);
       planner.walk_forward(route);
       double best = planner.route_steps(route);
       std::vector<Pose2> alt;

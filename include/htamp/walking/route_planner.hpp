@@ -358,9 +358,13 @@ class RoutePlanner {
     return n;
   }
 
-  /// Shortens a route that passes the edge check in this planner's world and volume, as plan()
-  /// shortens its own (waypoint reduction, shortcuts, reduction, re-check): e.g. routes walked one
-  /// after the other, joined. InvalidStart, and `route` as it was, when it does not pass the check.
+  /// Shortens a route that passes the edge check in this planner's world and volume: the straight
+  /// motion between its ends where that is valid, else as plan() shortens its own (waypoint
+  /// reduction, shortcuts, reduction, re-check): e.g. routes walked one after the other, joined, or
+  /// a star answer. The greedy reduction only ever skips ahead from the start, so it never tries
+  /// the two ends together: a star answer between two stances a step apart runs out to the centre
+  /// and back. plan() and plan_via_star() do not try it (the search's routes stay as they were
+  /// measured). InvalidStart, and `route` as it was, when it does not pass the check.
   RouteResult shorten(std::vector<Pose2>& route, Rng& rng) {
     Impl& m = *impl_;
     const auto t0 = Clock::now();
@@ -369,7 +373,7 @@ class RoutePlanner {
     st.status = check_route(route) ? Status::Solved : Status::InvalidStart;
     if (st.solved()) {
       m.path.assign(route.begin(), route.end());
-      finish(st, rng, StopCondition{});
+      finish(st, rng, StopCondition{}, true);
       if (st.solved()) route.assign(m.path.begin(), m.path.end());
     }
     st.state_checks = m.validator.checks() - checks0;
@@ -442,13 +446,11 @@ class RoutePlanner {
     return centre_increments(a, b, params_.forward_step, params_.backward_step, params_.lateral_step, params_.turn_step);
   }
 
-  // Reduction, shortcuts, reduction, then the re-check of the final route.
-  void finish(RouteResult& st, Rng& rng, const StopCondition& stop) {
+  // Reduction, shortcuts, reduction, then the re-check of the final route. `straight_first`: the
+  // straight motion between the ends is tried before the reduction (shorten()).
+  void finish(RouteResult& st, Rng& rng, const StopCondition& stop, bool straight_first = false) {
     Impl& m = *impl_;
-    // The straight walk first: a star path runs through the centre, and the greedy reduction from
-    // the start never tries the ends together, so two stances a step apart at one table were
-    // joined by a walk out to the centre and back.
-    if (m.path.size() > 2 && m.validator.check_motion(m.path.front(), m.path.back())) {
+    if (straight_first && m.path.size() > 2 && m.validator.check_motion(m.path.front(), m.path.back())) {
       st.removed_vertices += m.path.size() - 2;
       m.path[1] = m.path.back();
       m.path.resize(2);
