@@ -116,6 +116,16 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_and_validate.cmake)
     set_tests_properties(cli/plan_and_validate_${scenario}_${strategy} PROPERTIES TIMEOUT 300)
   endforeach()
+  # Room layouts (examples/scenarios/layouts/): tables against a wall, in a corner, back to back,
+  # and in a gap the walking volume fits only facing the table; each reached from its open sides.
+  foreach(layout wall_and_corner back_to_back narrow_gap)
+    add_test(NAME cli/plan_and_validate_layout_${layout}
+             COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan> -DVALIDATE=$<TARGET_FILE:htamp-validate>
+                     -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/layouts/${layout}.json -DSTRATEGY=star
+                     -DSEED=1 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenarios
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_and_validate.cmake)
+    set_tests_properties(cli/plan_and_validate_layout_${layout} PROPERTIES TIMEOUT 300)
+  endforeach()
   # Deferred routes on swap and puzzle: the search solves with straight-line stand-ins, and the route
   # planned afterwards for a step that walks through a force field's room has no path (as in the
   # paper, where the deferred strategy failed these two scenarios): exit 1, that reason given.
