@@ -145,6 +145,8 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         cell.footstep_ratio.push_back(q.footstep_ratio());
         cell.route_ratio.push_back(q.worst_route_ratio);
         cell.walks_after_walks += q.walks_after_walks;
+        std::fprintf(stderr, "    %.0f footsteps, %.2f of the bound; longest route over its lower bound %.2f\n", q.footsteps,
+                     q.footstep_ratio(), q.worst_route_ratio);
         if (out.sample_seconds > 0) cell.overhead.push_back(out.plan.stats.planning_time_s / out.sample_seconds);
         if (!out.improvements.empty()) {
           cell.first_s.push_back(out.improvements.front().seconds);
