@@ -186,6 +186,30 @@ TEMPLATE_TEST_CASE("a route walked sideways in the open is walked facing along i
   CHECK(as_planned == std::vector<Pose2>{from, to});
 }
 
+// From a table to the table behind the robot: at the first only the short turn fits (to walk
+// away backwards), at the second only the robot facing it (forwards); one facing walk serves both
+// only if it turns a little further out, where the volume turns both ways.
+TEMPLATE_TEST_CASE("a walk between two tables facing each other turns where it can turn round", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  b.add_object("table_a", col::Box{Vector3(0.6, 1.2, 0.8)}, at(4.8, 2.5, 0.4));
+  b.add_object("table_b", col::Box{Vector3(0.6, 1.2, 0.8)}, at(1.2, 2.5, 0.4));
+  const WalkingVolume v = slab_volume(0.5, 0.9);  // half-diagonal 0.51 m: turning round needs that
+  RouteParams rp;
+  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  RoutePlanner<TestType> planner(b, v, room, rp);
+  const Pose2 from{4.2, 2.5, 0.0}, to{1.8, 2.5, pi};  // each 0.05 m from its table, facing it
+  std::vector<Pose2> route{from, to};
+  REQUIRE(planner.check_route(route));  // translated while turning round: 2.4 m sideways at worst
+  CHECK_FALSE(planner.is_valid({4.2, 2.5, pi / 2}));  // at the table the volume cannot turn round
+  CHECK(planner.route_steps(route) == 96);
+  planner.walk_forward(route);
+  require_route_clear(b, v, room, route);
+  CHECK(route.front() == from);
+  CHECK(route.back() == to);
+  CHECK(planner.route_steps(route) < 45);  // turn round (16), walk 2 m (14), and the short steps out and in
+}
+
 TEMPLATE_TEST_CASE("a passage narrower than the volume's width is passed sideways", "[walking][route]",
                    backends::PrimitiveBackend, backends::FclBackend) {
   TestType b;

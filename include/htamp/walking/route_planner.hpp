@@ -392,7 +392,7 @@ class RoutePlanner {
     double best = std::numeric_limits<double>::infinity();
     if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6) return best;
     const double along = std::atan2(b.y - a.y, b.x - a.x);
-    const std::array<std::optional<Pose2>, 2> starts = turn_points(a, b, along), ends = turn_points(b, a, along);
+    const std::array<std::optional<Pose2>, 4> starts = turn_points(a, b, along), ends = turn_points(b, a, along);
     for (const auto& s : starts)
       for (const auto& e : ends) {
         if (!s || !e || std::hypot(e->x - s->x, e->y - s->y) < 1e-6) continue;
@@ -412,30 +412,41 @@ class RoutePlanner {
     return best;
   }
 
-  /// Where a segment from `end` toward `other` may turn to `heading` and back near `end`: the first
-  /// point along it (0, 5, 10, 20, ... cm, up to half of it) where the volume turns, and the first
-  /// point stepped straight back from `end` along its own heading (15, 30, 45 cm) where it turns
-  /// and that `end` is reached from in a straight line. Either may be missing.
-  std::array<std::optional<Pose2>, 2> turn_points(const Pose2& end, const Pose2& other, double heading) {
+  /// Where a segment from `end` toward `other` may turn to `heading` (or away from it) and back
+  /// near `end`: the first point along it (0, 5, 10, 20, ... cm, up to half of it) where the volume
+  /// turns, and the first point stepped straight back from `end` along its own heading (15, 30,
+  /// 45 cm) where it turns and that `end` is reached from in a straight line; each once where it
+  /// turns either way and once where it turns both ways. A walk faces one way all along, so by a
+  /// table where only the short turn (to walk away backwards) fits, the point a little further out
+  /// where the long one fits too is what lets it meet a far end that can only be faced forwards.
+  /// Any may be missing.
+  std::array<std::optional<Pose2>, 4> turn_points(const Pose2& end, const Pose2& other, double heading) {
     Impl& m = *impl_;
-    std::array<std::optional<Pose2>, 2> found;
+    std::array<std::optional<Pose2>, 4> found;
     const double d = std::hypot(other.x - end.x, other.y - end.y);
-    const auto turns = [&](const Pose2& q) {
-      return m.validator.check_motion(q, Pose2{q.x, q.y, heading}) || m.validator.check_motion(q, Pose2{q.x, q.y, wrap_angle(heading + pi)});
+    // both: the volume turns there to face along the segment and to face away from it.
+    const auto turns = [&](const Pose2& q, bool both) {
+      const bool along = m.validator.check_motion(q, Pose2{q.x, q.y, heading});
+      if (along && !both) return true;
+      const bool away = m.validator.check_motion(q, Pose2{q.x, q.y, wrap_angle(heading + pi)});
+      return both ? along && away : away;
     };
-    for (int k = 0; !found[0]; ++k) {
-      const double off = k == 0 ? 0.0 : k == 1 ? 0.05 : 0.1 * (k - 1);
-      if (off > d / 2) break;
-      const double t = off / d;
-      const Pose2 q{end.x + t * (other.x - end.x), end.y + t * (other.y - end.y),
-                    wrap_angle(end.yaw + t * angle_difference(end.yaw, other.yaw))};
-      if (turns(q)) found[0] = q;
-    }
-    for (const double back : {0.15, 0.30, 0.45}) {
-      const Pose2 q = end * Pose2{-back, 0.0, 0.0};
-      if (m.validator.check_motion(end, q) && m.validator.check_motion(q, end) && turns(q)) {
-        found[1] = q;
-        break;
+    for (const bool both : {false, true}) {
+      std::optional<Pose2>& on_segment = found[both ? 2 : 0];
+      for (int k = 0; !on_segment; ++k) {
+        const double off = k == 0 ? 0.0 : k == 1 ? 0.05 : 0.1 * (k - 1);
+        if (off > d / 2) break;
+        const double t = off / d;
+        const Pose2 q{end.x + t * (other.x - end.x), end.y + t * (other.y - end.y),
+                      wrap_angle(end.yaw + t * angle_difference(end.yaw, other.yaw))};
+        if (turns(q, both)) on_segment = q;
+      }
+      for (const double back : {0.15, 0.30, 0.45}) {
+        const Pose2 q = end * Pose2{-back, 0.0, 0.0};
+        if (m.validator.check_motion(end, q) && m.validator.check_motion(q, end) && turns(q, both)) {
+          found[both ? 3 : 1] = q;
+          break;
+        }
       }
     }
     return found;
