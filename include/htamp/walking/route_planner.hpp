@@ -266,9 +266,10 @@ class RoutePlanner {
   /// the step limits, as walking/footsteps.hpp takes them) and every new edge passes the check.
   /// Where the volume cannot turn at a segment's end (a stance at a table), the turn is made a
   /// little along the segment (5, 10, 20, ... cm) or after stepping back from that end along its
-  /// own heading (15, 30, 45 cm), whichever the check allows and costs fewer steps; consecutive
-  /// turns on one spot become one. So the robot sidesteps only where a passage is narrower than it
-  /// is wide or where the segment is a step or two. Returns the steps saved; 0 and `route` as it
+  /// own heading (15, 30, 45 cm), whichever the check allows and costs fewer steps (turn_points);
+  /// consecutive turns on one spot become one, and a waypoint that a valid motion of no more steps
+  /// skips goes. So the robot sidesteps only where a passage is narrower than it is wide or where
+  /// the segment is a step or two. Returns the steps saved; 0 and `route` as it
   /// was without step limits (RouteParams) or when the route does not pass the check.
   double walk_forward(std::vector<Pose2>& route) {
     Impl& m = *impl_;
