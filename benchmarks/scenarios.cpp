@@ -79,15 +79,6 @@ const char* paper_length(const std::string& robot, const std::string& scenario) 
   return "-";
 }
 
-/// Planar length of a plan's routes (m).
-double route_metres(const io::Plan& p) {
-  double m = 0;
-  for (const io::Action& a : p.actions)
-    if (const std::vector<Pose2>* r = io::route_of(a))
-      for (std::size_t i = 1; i < r->size(); ++i) m += std::hypot((*r)[i].x - (*r)[i - 1].x, (*r)[i].y - (*r)[i - 1].y);
-  return m;
-}
-
 struct Settings {
   int trials = 20;
   double time_limit = 60.0;
@@ -139,9 +130,9 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         cell.length.push_back(static_cast<double>(out.plan.stats.plan_length));
         cell.footsteps_ms.push_back(1000.0 * out.plan.stats.footstep_time_s);
         cell.footsteps.push_back(static_cast<double>(out.plan.footsteps.size()));
-        if (const double m = route_metres(out.plan); m > 0) cell.steps_per_m.push_back(static_cast<double>(out.plan.footsteps.size()) / m);
         cell.execution_s.push_back(out.plan.stats.execution_time_s.value_or(0));
         const bench::WalkQuality q = bench::walk_quality(sc, out.plan, robot.footstep_params());
+        if (q.route_metres > 0) cell.steps_per_m.push_back(q.footsteps / q.route_metres);
         cell.footstep_ratio.push_back(q.footstep_ratio());
         cell.route_ratio.push_back(q.worst_route_ratio);
         cell.walks_after_walks += q.walks_after_walks;

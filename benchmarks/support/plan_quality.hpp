@@ -113,21 +113,11 @@ inline double shortest_disc_route(const htamp::io::Scenario& sc, const htamp::io
                                   const htamp::Pose2& from, const htamp::Pose2& to) {
   using namespace detail_quality;
   std::vector<Polygon> obstacles;
-  const auto add = [&](const htamp::io::BoxSpec& b) {
-    htamp::io::Rect2 rect;
-    rect.pose = b.pose;
-    rect.half = 0.5 * b.size.head<2>();
-    obstacles.push_back(grown(rect, r));
-  };
-  for (const auto& o : sc.obstacles) add(o);
-  for (const auto& t : sc.tables) add(t);
+  for (const auto& o : sc.obstacles) obstacles.push_back(grown(htamp::io::footprint(o), r));
+  for (const auto& t : sc.tables) obstacles.push_back(grown(htamp::io::footprint(t), r));
   for (const auto& f : sc.force_fields)
-    if (auto it = w.force_fields.find(f.name); it != w.force_fields.end() && it->second) {
-      htamp::io::Rect2 rect;
-      rect.pose = f.pose;
-      rect.half = 0.5 * f.size.head<2>();
-      obstacles.push_back(grown(rect, r));
-    }
+    if (auto it = w.force_fields.find(f.name); it != w.force_fields.end() && it->second)
+      obstacles.push_back(grown(htamp::io::footprint(f), r));
   const double x0 = sc.room.min.x() + r, x1 = sc.room.max.x() - r, y0 = sc.room.min.y() + r, y1 = sc.room.max.y() - r;
   std::vector<V2> nodes{V2(from.x, from.y), V2(to.x, to.y)};
   const auto inside_any = [&](const V2& q) {

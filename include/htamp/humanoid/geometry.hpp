@@ -491,9 +491,9 @@ class HumanoidGeometry {
   /// planned again from end to end in the world as it is then (`fields_on`, the held object's
   /// volume when holding) by RRT-connect and its shortcuts, up to `tries` times (not once the walk
   /// is within a fifth of turning, walking straight and turning), each walked facing where it goes
-  /// (RoutePlanner::walk_forward); the one with the fewest footstep increments is returned. A search route came through the star
-  /// roadmap's centre, or was planned with other fields on, so it may go round an obstacle the
-  /// long way.
+  /// (RoutePlanner::walk_forward); the one with the fewest footstep increments is returned. A
+  /// search route came through the star roadmap's centre, or was planned with other fields on, so
+  /// it may go round an obstacle the long way.
   std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
                              Rng& rng, int tries = 2) {
     if (route.size() < 2) return route;
@@ -501,13 +501,10 @@ class HumanoidGeometry {
       planner.shorten(route, rng);
       planner.walk_forward(route);
       double best = planner.route_steps(route);
-      // Turning to face the far end, walking straight to it and turning to its heading: the
-      // fresh routes are not tried for a walk already within a fifth of that.
+      // Turn to face the far end, walk straight to it, turn to its heading (unchecked: a yardstick).
       const Pose2 a = route.front(), b = route.back();
       const double along = std::atan2(b.y - a.y, b.x - a.x);
-      const double straight = std::hypot(b.x - a.x, b.y - a.y) / footsteps_.max_forward +
-                              (std::abs(angle_difference(a.yaw, along)) + std::abs(angle_difference(along, b.yaw))) /
-                                  footsteps_.max_turn;
+      const double straight = planner.route_steps({a, Pose2{a.x, a.y, along}, Pose2{b.x, b.y, along}, b});
       std::vector<Pose2> alt;
       for (int k = 0; k < tries && best > 1.2 * straight; ++k) {
         const walking::RouteResult r =

@@ -184,8 +184,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
       const bool holding = spec.template_id == move_holding_template;
       const Route& route = rec.routes[spec.args[holding ? 4 : 2].id];
       std::vector<Pose2>& walked = *io::route_of(into.actions[k]);
-      const std::vector<bool> fields_on = fields_on_before(first_step[k]);
-      walked = geo.reroute(std::move(walked), holding, route.grasp, fields_on, rng);
+      walked = geo.reroute(std::move(walked), holding, route.grasp, fields_on_before(first_step[k]), rng);
     }
     // Footsteps: the paper's post-processing, for the final plan's routes only.
     const Clock::time_point tf = Clock::now();
