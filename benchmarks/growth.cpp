@@ -452,7 +452,7 @@ std::string render_svg(const std::vector<Instance>& all, const std::vector<std::
 int usage() {
   std::fprintf(stderr,
                "usage: bench_growth [--trials T] [--time-limit S] [--families blocks,gates] [--sizes a,b,..]\n"
-               "                    [--svg FILE] [--write-scenarios DIR]\n"
+               "                    [--svg FILE] [--write-scenarios DIR] [--elimination-draws D]\n"
                "  --sizes replaces the default sizes (blocks 2,4,6,8; gates 1,2,3,4) of every family given, 1..12\n");
   return 2;
 }
@@ -476,6 +476,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> families{"blocks", "gates"};
   std::vector<int> sizes;  // empty: each family's defaults
   std::string svg_path, scenario_dir;
+  int elimination_draws = humanoid::PlannerOptions{}.elimination_draws;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) return usage();
@@ -511,6 +512,11 @@ int main(int argc, char** argv) {
         sizes.push_back(n);
       }
       if (sizes.empty()) return usage();
+    } else if (a == "--elimination-draws") {
+      if (!parse_int(v, elimination_draws) || elimination_draws < -1 || elimination_draws > 1000) {
+        std::fprintf(stderr, "bench_growth: --elimination-draws expects a whole number in -1..1000, got \"%s\"\n", v.c_str());
+        return 2;
+      }
     } else if (a == "--svg") {
       svg_path = v;
     } else if (a == "--write-scenarios") {
@@ -571,6 +577,7 @@ int main(int argc, char** argv) {
   for (Instance& in : instances) {
     for (int seed = 1; seed <= trials; ++seed) {
       humanoid::PlannerOptions o;  // star routes, the default search
+      o.elimination_draws = elimination_draws;
       o.seed = static_cast<std::uint64_t>(seed);
       o.time_limit = time_limit;
       const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(hubo, in.scenario, o);

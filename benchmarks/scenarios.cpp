@@ -4,7 +4,7 @@
 // median footstep time. Every solved plan is re-checked by the independent validator; an invalid
 // one aborts the run (a wrong plan is a defect, not a data point).
 //   bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b,..]
-//                   [--strategies a,b,..] [--searches ehc,gbfs] [--optimize S]
+//                   [--strategies a,b,..] [--searches ehc,gbfs] [--optimize S] [--elimination-draws D]
 // Both search controls by default (enforced hill climbing, the planner's default, and the paper's
 // deferred GBFS). A failed run counts in the time median at the time limit, as the paper counts it.
 // Figures: scenario_<name>_<strategy>_{success,median_s,mad_s,plan_length,footsteps_ms} for the
@@ -85,6 +85,7 @@ struct Settings {
   std::vector<std::string> scenarios{"blocks", "swap", "puzzle"}, strategies{"star", "rrt", "deferred"};
   std::vector<std::string> searches{"ehc", "gbfs"};
   double optimize = 0;
+  int elimination_draws = humanoid::PlannerOptions{}.elimination_draws;
 };
 
 /// Runs every cell of `robot`; false when a plan is invalid (the run stops).
@@ -109,6 +110,7 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         o.seed = static_cast<std::uint64_t>(seed);
         o.time_limit = set.time_limit;
         o.optimize = set.optimize;
+        o.elimination_draws = set.elimination_draws;
         const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, sc, o);
         ++cell.trials;
         std::fprintf(stderr, "  %s %s %s %s seed %d: %s, %.2f s\n", rname.c_str(), name.c_str(), strategy.c_str(),
@@ -185,13 +187,14 @@ int main(int argc, char** argv) {
     else if (a == "--searches" && has_value) set.searches = bench::split_list(argv[++i]);
     else if (a == "--robot" && has_value) robots = bench::split_list(argv[++i]);
     else if (a == "--optimize" && has_value) set.optimize = std::atof(argv[++i]);
+    else if (a == "--elimination-draws" && has_value) set.elimination_draws = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs] [--optimize S]\n");
+      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs] [--optimize S] [--elimination-draws D]\n");
       return 2;
     }
   }
-  if (set.trials < 1 || !(set.time_limit > 0) || !(set.optimize >= 0)) {
-    std::fprintf(stderr, "bench_scenarios: --trials must be >= 1, --time-limit > 0 and --optimize >= 0\n");
+  if (set.trials < 1 || !(set.time_limit > 0) || !(set.optimize >= 0) || set.elimination_draws < -1) {
+    std::fprintf(stderr, "bench_scenarios: --trials must be >= 1, --time-limit > 0, --optimize >= 0 and --elimination-draws >= -1\n");
     return 2;
   }
   for (const std::string& r : robots)

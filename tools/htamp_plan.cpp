@@ -1,5 +1,6 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max] [--seed N]
-//                          [--time-limit S] [--optimize S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]
+//                          [--time-limit S] [--optimize S] [--elimination-draws D]
+//                          [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
 // Plans a scenario of the htamp-scenario/1 format with the robot its robot.model names (a bundled
 // robot, or a variant of one read from a URDF), shows progress, prints a summary, writes
@@ -7,6 +8,7 @@
 // replaces the generated grasp seeds of Algorithm 2 with a file of them (htamp-seeds/1);
 // --save-seeds writes the seeds in use. --optimize S keeps searching for up to S seconds after the
 // first plan for plans that take less time to carry out, and prints each one it finds.
+// --elimination-draws D: how often action elimination draws a motion again (PlannerOptions, -1: off).
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
 
 #include <charconv>
@@ -40,13 +42,15 @@ struct Args {
   std::uint64_t seed = 1;
   double time_limit = 60;
   double optimize = 0;
+  int elimination_draws = htamp::humanoid::PlannerOptions{}.elimination_draws;
   bool quiet = false;
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr,
                "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max]\n"
-               "                  [--seed N] [--time-limit S] [--optimize S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
+               "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
+               "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
                what.c_str());
   std::exit(2);
@@ -94,6 +98,11 @@ Args parse(int argc, char** argv) {
       a.optimize = std::strtod(s.c_str(), &end);
       if (end != s.c_str() + s.size() || !std::isfinite(a.optimize) || a.optimize < 0 || a.optimize > 1e6)
         usage_error("--optimize must be a number of seconds in [0, 1e6], not \"" + s + "\"");
+    } else if (arg == "--elimination-draws") {
+      const std::string s = value();
+      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), a.elimination_draws);
+      if (ec != std::errc() || p != s.data() + s.size() || a.elimination_draws < -1 || a.elimination_draws > 1000)
+        usage_error("--elimination-draws must be a whole number in [-1, 1000], not \"" + s + "\"");
     } else if (arg == "--out") {
       a.out = value();
     } else if (arg == "--seeds") {
@@ -108,7 +117,8 @@ Args parse(int argc, char** argv) {
       a.quiet = true;
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max]\n"
-                  "                  [--seed N] [--time-limit S] [--optimize S] [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
+                  "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
+                  "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
       std::exit(0);
     } else if (!arg.empty() && arg[0] == '-') {
@@ -184,6 +194,7 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   options.seed = args.seed;
   options.time_limit = args.time_limit;
   options.optimize = args.optimize;
+  options.elimination_draws = args.elimination_draws;
   options.hbf.search = args.search;
   options.hbf.heuristic = args.heuristic;
   const bool tty = !args.quiet && isatty(fileno(stderr));
@@ -230,7 +241,9 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
     }
   if (outcome.loop_steps_dropped)
     std::printf("  shortened: %zu steps of the search's plan dropped (stance loops, humanoid/shorten.hpp)\n", outcome.loop_steps_dropped);
-  else if (!outcome.shortening_failure.empty())
+  if (outcome.needless_steps_dropped)
+    std::printf("  shortened: %zu needless steps dropped (action elimination, humanoid/shorten.hpp)\n", outcome.needless_steps_dropped);
+  if (!outcome.loop_steps_dropped && !outcome.needless_steps_dropped && !outcome.shortening_failure.empty())
     std::printf("  not shortened: %s\n", outcome.shortening_failure.c_str());
   if (plan.solved)
     for (std::size_t i = 0; i < plan.actions.size(); ++i)

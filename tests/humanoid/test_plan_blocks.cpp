@@ -183,3 +183,39 @@ TEST_CASE("blocks: deferred greedy best-first search solves it too", "[humanoid]
   for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
   CHECK(report.valid());
 }
+
+// Seed 6's search moves red blocks that no hand needed out of the way. Action elimination
+// (humanoid/shorten.hpp, drop_needless_actions) drops such a move, joins the walks around it and
+// replays the rest with every condition tested again, drawing a motion again where one now meets
+// the block that stayed. One red block of blue_1's cross must move; the plan returned moves that
+// one only, and passes the validator.
+TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[humanoid][plan]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  const auto red_blocks_moved = [](const io::Plan& plan) {
+    std::size_t n = 0;
+    for (const auto& a : plan.actions)
+      if (const auto* pick = std::get_if<io::PickAction>(&a)) n += pick->object.rfind("red", 0) == 0;
+    return n;
+  };
+  humanoid::PlannerOptions options;
+  options.seed = 6;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  options.elimination_draws = -1;
+  const humanoid::PlanOutcome searched = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
+  REQUIRE(searched.solved());
+  REQUIRE(red_blocks_moved(searched.plan) > 1);  // what the search found: the case this test is for
+
+  options.elimination_draws = humanoid::PlannerOptions{}.elimination_draws;
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
+  INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);
+  REQUIRE(out.solved());
+  CHECK(out.needless_steps_dropped > 0);
+  CHECK(red_blocks_moved(out.plan) == 1);
+  CHECK(out.plan.actions.size() < searched.plan.actions.size());
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, out.plan);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
+  CHECK(report.valid());
+  // No walk follows a walk: the walks around the dropped move became one.
+  for (std::size_t i = 1; i < out.plan.actions.size(); ++i)
+    CHECK(!(io::route_of(out.plan.actions[i]) && io::route_of(out.plan.actions[i - 1])));
+}

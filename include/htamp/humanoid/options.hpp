@@ -104,6 +104,10 @@ struct PlannerOptions {
   /// time to carry out (0: return the first plan). Within `time_limit`. The plan then depends on
   /// how fast the machine is, not only on the seed.
   double optimize = 0;
+  /// Action elimination after the search (drop_needless_actions, humanoid/shorten.hpp): how often
+  /// a Pick or Place whose motion meets an object that now stays where it was is drawn again;
+  /// 0: only drops that need no new motion; < 0: no action elimination.
+  int elimination_draws = 8;
   GeometryParams geometry;
 };
 
@@ -121,6 +125,8 @@ struct PlanOutcome {
   /// Steps of the search's plan that a walk replaced (humanoid/shorten.hpp), 0 when none did or
   /// when the shortened plan was not used; then `shortening_failure` says why, if one was tried.
   std::size_t loop_steps_dropped = 0;
+  /// Steps that action elimination dropped (drop_needless_actions), 0 when that plan was not used.
+  std::size_t needless_steps_dropped = 0;
   std::string shortening_failure;
   /// The first plan, then each improvement of PlannerOptions::optimize (empty when unsolved).
   std::vector<PlanImprovement> improvements;

@@ -230,37 +230,53 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     }
     return t;
   };
-  // A solved search's plan as an io::Plan: without its stance loops (humanoid/shorten.hpp) when
-  // that plan passes the validator, otherwise as the search found it.
+  // A solved search's plan as an io::Plan: without its stance loops and needless actions
+  // (humanoid/shorten.hpp) when that plan passes the validator, else without its stance loops
+  // when that one does, otherwise as the search found it.
   struct Realized {
     std::string failure;             // empty on success
     std::size_t loop_steps_dropped = 0;
-    std::string shortening_failure;  // why the shortened plan was not used, if one was tried
+    std::size_t needless_steps_dropped = 0;
+    std::string shortening_failure;  // why a shortened plan was not used, if one was tried
     double sample_seconds = 0;
   };
   const auto realize = [&](const task::HbfResult<Value>& found, io::Plan& into) {
     Realized r;
     TaskPlan searched{found.plan, found.states};
-    TaskPlan shortened = searched;
-    const std::size_t dropped = drop_stance_loops(geo, domain, shortened, rng, stop);
+    TaskPlan looped = searched;
+    const std::size_t loops = drop_stance_loops(geo, domain, looped, rng, stop);
+    TaskPlan lean = looped;
+    const std::size_t needless = options.elimination_draws < 0 ? 0
+                                 : drop_needless_actions(geo, domain, lean, options.elimination_draws, rng, stop);
+    struct Candidate {
+      const TaskPlan* plan;
+      std::size_t loops, needless;
+    };
+    std::vector<Candidate> candidates;
+    if (needless > 0) candidates.push_back({&lean, loops, needless});
+    if (loops > 0) candidates.push_back({&looped, loops, 0});
+    candidates.push_back({&searched, 0, 0});
     std::string& failure = r.failure;
-    if (dropped > 0) {
-      failure = build(shortened, into);
-      if constexpr (detail_validate::naming_backend<Backend>) {
-        if (failure.empty()) {
-          into.solved = true;
-          if (!validate_plan<Backend>(robot, scenario, into, ValidateOptions{}, prototype).valid())
-            failure = "the shortened plan fails the validator";
-          into.solved = false;
+    for (const Candidate& c : candidates) {
+      failure = build(*c.plan, into);
+      if (c.plan != &searched) {
+        if constexpr (detail_validate::naming_backend<Backend>) {
+          if (failure.empty()) {
+            into.solved = true;
+            if (!validate_plan<Backend>(robot, scenario, into, ValidateOptions{}, prototype).valid())
+              failure = "the shortened plan fails the validator";
+            into.solved = false;
+          }
+        }
+        if (!failure.empty()) {
+          if (r.shortening_failure.empty()) r.shortening_failure = failure;
+          continue;
         }
       }
-      r.shortening_failure = failure;
-      if (failure.empty()) r.loop_steps_dropped = dropped;
-    }
-    r.sample_seconds = sample_seconds(shortened);
-    if (dropped == 0 || !failure.empty()) {
-      failure = build(searched, into);
-      r.sample_seconds = sample_seconds(searched);
+      r.loop_steps_dropped = c.loops;
+      r.needless_steps_dropped = c.needless;
+      r.sample_seconds = sample_seconds(*c.plan);
+      break;
     }
     if (!failure.empty()) return r;
     into.solved = true;
@@ -273,6 +289,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   };
   const auto keep = [&](const Realized& r) {
     out.loop_steps_dropped = r.loop_steps_dropped;
+    out.needless_steps_dropped = r.needless_steps_dropped;
     out.shortening_failure = r.shortening_failure;
     out.sample_seconds = r.sample_seconds;
   };

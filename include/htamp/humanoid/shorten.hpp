@@ -9,15 +9,24 @@
 // the same held object and grasp). Every step after it starts from the same state as before, so
 // the rest of the plan stays applicable and reaches the same goal; the planner re-validates the
 // shortened plan before it returns it.
+//
+// Then action elimination (Fink and Yang's greedy form, as planners post-process plans): a block
+// moved out of the way of a hand that never needed it, or a button pressed to no purpose, is an
+// action the rest of the plan can do without. A candidate plan drops it, joins the walks around
+// it into one walk planned now, and is replayed from the start with every condition tested again
+// (task::Problem); it replaces the plan when it is applicable and reaches the goal.
 
 #include <cstddef>
+#include <algorithm>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "htamp/core/random.hpp"
 #include "htamp/core/stop.hpp"
 #include "htamp/humanoid/domain.hpp"
 #include "htamp/task/action.hpp"
+#include "htamp/task/problem.hpp"
 
 namespace htamp::humanoid {
 
@@ -84,6 +93,212 @@ std::size_t drop_stance_loops(Geometry& geo, const HumanoidDomain<Geometry>& dom
     }
   }
   return removed;
+}
+
+namespace detail_shorten {
+
+/// The stance a manipulation or press stands at (its first argument); walks have none.
+inline std::size_t stance_of(const task::ActionSpec<Value>& step) { return step.args[0].id; }
+
+/// `steps` without the steps marked in `drop`, replayed from the start. The walks between two
+/// kept actions become one walk, planned now, where the robot no longer arrives where the next
+/// action stands. A Pick or Place whose motion now meets an object that stayed where it was is
+/// sampled again (the same object, grasp and pose; up to `resamples` draws, from any stance).
+/// nullopt when a walk has no route, a motion has no clear draw, or the result does not replay
+/// to the goal.
+template <class Geometry>
+std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& domain,
+                                task::Problem<HumanoidDomain<Geometry>>& problem, const TaskPlan& plan,
+                                const std::vector<char>& drop, int resamples, std::set<std::vector<std::size_t>>& drawn,
+                                Rng& rng, const StopCondition& stop) {
+  using D = HumanoidDomain<Geometry>;
+  std::vector<task::ActionSpec<Value>> kept;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i)
+    if (!drop[i]) kept.push_back(plan.steps[i]);
+  auto oracle = problem.oracle();
+  task::State s = problem.initial_state();
+  TaskPlan out;
+  out.states.push_back(problem.typed(s));
+  const auto take = [&](const task::ActionSpec<Value>& step) {
+    const task::ActionInstance a = problem.instantiate(step);
+    if (!task::applicable(a, s, oracle)) return false;
+    s = task::apply(a, std::move(s));
+    out.steps.push_back(step);
+    out.states.push_back(problem.typed(s));
+    return true;
+  };
+  // Whether `step` applies once the robot has walked to its stance (every condition but r's).
+  const auto applies_there = [&](const task::ActionSpec<Value>& step) {
+    const task::ActionInstance a = problem.instantiate(step);
+    for (const task::Condition& c : a.con)
+      if (c.var != D::r && !task::holds(c, s, oracle)) return false;
+    return true;
+  };
+  // The next kept action that is not a walk, made applicable where it can be: a Pick drawn again
+  // with its grasp or a fresh one (then the Place that follows is drawn again too), a Place with
+  // the grasp the hand holds.
+  const auto make_fit = [&](task::ActionSpec<Value>& step) {
+    if (applies_there(step)) return true;
+    const auto t = step.template_id;
+    if (t != pick_template && t != place_template) return false;
+    const Manipulation m = geo.records().manipulations[step.args[4].id];
+    const auto& now = out.states.back();
+    // A Pick picks the object from where it is now (it may not have been moved there).
+    const auto& at = now[domain.o(m.subject)];
+    const std::size_t pose = t == pick_template && at ? at->id : m.pose;
+    const auto fits = [&](std::size_t index) {
+      const Manipulation& c = geo.records().manipulations[index];
+      task::ActionSpec<Value> redrawn = step;
+      redrawn.args[0] = Value::stance(c.stance);
+      redrawn.args[2] = Value::grasp(c.grasp);
+      redrawn.args[3] = Value::pose(c.pose);
+      redrawn.args[4] = Value::manipulation(index);
+      if (!applies_there(redrawn)) return false;
+      step = std::move(redrawn);
+      return true;
+    };
+    // First the motions already drawn for it (the search drew many), then new ones.
+    const auto& records = geo.records().manipulations;
+    for (std::size_t index = 0, n = records.size(); index < n; ++index) {
+      const Manipulation& c = records[index];
+      if (c.type != m.type || c.subject != m.subject || c.pose != pose || geo.records().grasps[c.grasp].open) continue;
+      if (t == place_template && now[D::g] && c.grasp != now[D::g]->id) continue;
+      if (fits(index)) return true;
+    }
+    // New motions are drawn once for a motion and the objects' poses around it.
+    std::vector<std::size_t> key{static_cast<std::size_t>(m.type), m.subject, pose};
+    for (std::size_t i = 0; i < geo.object_count(); ++i) key.push_back(now[domain.o(i)] ? now[domain.o(i)]->id : D::npos);
+    if (!drawn.insert(std::move(key)).second) return false;
+    // Where the motion's target meets an object that stays, the hand cannot end there with this
+    // grasp from any stance: a Place is not drawn again, a Pick only with fresh grasps, twice.
+    Manipulation target = m;
+    target.trajectory.erase(target.trajectory.begin(), target.trajectory.end() - 1);
+    bool blocked = false;
+    for (std::size_t i = 0; i < geo.object_count() && !blocked; ++i)
+      blocked = i != m.subject && now[domain.o(i)] && !geo.object_clear_of(target, geo.records().poses[now[domain.o(i)]->id]);
+    if (blocked && t == place_template) return false;
+    const int draws = blocked ? std::min(resamples, 2) : resamples;
+    for (int k = 0; k < draws && !stop.should_stop(); ++k) {
+      std::size_t grasp = m.grasp;
+      if (t == place_template && now[D::g]) grasp = now[D::g]->id;
+      else if (t == pick_template && (blocked || k % 2 == 1)) grasp = geo.choose_grasp(m.subject, pose, rng);
+      task::SampleContext ctx{rng, stop};
+      const auto again = geo.sample_manipulation(m.type, m.subject, grasp, pose, ctx);
+      if (again && fits(*again)) return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < kept.size();) {
+    std::size_t j = i;
+    while (j < kept.size() && is_walk(kept[j].template_id)) ++j;
+    if (j < kept.size() && !make_fit(kept[j])) return std::nullopt;
+    if (j == i) {
+      if (!take(kept[i++])) return std::nullopt;
+      continue;
+    }
+    // A run of walks: kept as it is when it starts where the robot stands and ends where the next
+    // action stands, else one walk planned now in the world of the state before it.
+    const auto& now = out.states.back();
+    const std::size_t from = now[D::r]->id;
+    const std::size_t to = j < kept.size() ? stance_of(kept[j]) : kept[j - 1].args[1].id;
+    bool chained = kept[i].args[0].id == from && kept[j - 1].args[1].id == to;
+    for (std::size_t k = i + 1; k < j; ++k) chained = chained && kept[k].args[0].id == kept[k - 1].args[1].id;
+    for (std::size_t k = i; k < j; ++k)  // holding what the hand holds, with its grasp
+      chained = chained && (kept[k].template_id == move_holding_template
+                                ? now[D::h] == kept[k].args[2] && now[D::g] == kept[k].args[3]
+                                : !now[D::h]);
+    if (chained) {
+      for (std::size_t k = i; k < j; ++k)
+        if (!take(kept[k])) return std::nullopt;
+      i = j;
+      continue;
+    }
+    i = j;
+    if (from == to) continue;
+    // Deferred: the planner plans it in the world of its state when it builds the plan, so a
+    // drop that does not replay costs no route.
+    const bool holding = now[D::h].has_value();
+    const std::size_t grasp = holding ? now[D::g]->id : 0;
+    auto& routes = geo.records().routes;
+    routes.push_back(Route{from, to, holding, grasp, true, {}, {}, 0.0});
+    const Value route = Value::route(routes.size() - 1);
+    const bool ok = holding ? take({move_holding_template, {Value::stance(from), Value::stance(to), *now[D::h], *now[D::g], route}})
+                            : take({move_template, {Value::stance(from), Value::stance(to), route}});
+    if (!ok) return std::nullopt;
+  }
+  if (!problem.goal_holds(s)) return std::nullopt;
+  return out;
+}
+
+}  // namespace detail_shorten
+
+/// Action elimination: drops from `plan`, one at a time while the rest still replays to the goal
+/// (detail_shorten::without), a Pick of an object with the Place that follows it (the walks
+/// holding it between them), a press together with the next press of its button, or a press
+/// alone. Earliest first; each accepted drop starts the scan again from there. Returns the number
+/// of steps removed.
+template <class Geometry>
+std::size_t drop_needless_actions(Geometry& geo, const HumanoidDomain<Geometry>& domain, TaskPlan& plan, int resamples,
+                                  Rng& rng, const StopCondition& stop) {
+  const std::size_t before = plan.steps.size();
+  const auto& steps = plan.steps;
+  // The drop sets that start at step i, the larger first.
+  const auto candidates = [&](std::size_t i) {
+    std::vector<std::vector<std::size_t>> out;
+    const auto t = steps[i].template_id;
+    if (t == pick_template) {
+      for (std::size_t k = i + 1; k < steps.size(); ++k) {
+        if (steps[k].template_id == move_holding_template) continue;
+        if (steps[k].template_id == place_template && steps[k].args[1] == steps[i].args[1]) {
+          std::vector<std::size_t> set;
+          for (std::size_t x = i; x <= k; ++x) set.push_back(x);
+          out.push_back(std::move(set));
+        }
+        break;
+      }
+    } else if (t == press_down_template || t == press_release_template) {
+      for (std::size_t k = i + 1; k < steps.size(); ++k) {
+        const auto u = steps[k].template_id;
+        if ((u == press_down_template || u == press_release_template) && steps[k].args[1] == steps[i].args[1]) {
+          out.push_back({i, k});
+          break;
+        }
+      }
+      out.push_back({i});
+    }
+    return out;
+  };
+  // Whether the goal still holds at the end without the steps of `drop` (their effects only):
+  // a drop that undoes what the goal asks for needs no walks planned or motions drawn to reject.
+  // One problem for every replay: its cache keeps each test's answer (a pure function of the
+  // motion and the pose) across the candidates.
+  task::Problem<HumanoidDomain<Geometry>> problem(domain);
+  std::set<std::vector<std::size_t>> drawn;
+  const auto goal_kept = [&](const std::vector<char>& drop) {
+    task::State s = problem.initial_state();
+    for (std::size_t i = 0; i < plan.steps.size(); ++i)
+      if (!drop[i]) s = task::apply(problem.instantiate(plan.steps[i]), std::move(s));
+    return problem.goal_holds(s);
+  };
+  // Passes until one drops nothing: a drop can make an earlier step needless.
+  for (bool again = true; again && !stop.should_stop();) {
+    again = false;
+    for (std::size_t i = 0; i < plan.steps.size() && !stop.should_stop();) {
+      bool dropped = false;
+      for (const auto& set : candidates(i)) {
+        std::vector<char> drop(plan.steps.size(), 0);
+        for (const std::size_t x : set) drop[x] = 1;
+        if (!goal_kept(drop)) continue;
+        if (auto shorter = detail_shorten::without(geo, domain, problem, plan, drop, resamples, drawn, rng, stop)) {
+          plan = std::move(*shorter);
+          dropped = again = true;
+          break;
+        }
+      }
+      if (!dropped) ++i;
+    }
+  }
+  return before - plan.steps.size();
 }
 
 }  // namespace htamp::humanoid
