@@ -19,6 +19,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "htamp/collision/concepts.hpp"
@@ -306,6 +307,25 @@ class HumanoidGeometry {
       if (m.type == Manipulation::Type::Pick && m.subject == object) picked.push_back(m.grasp);
     if (!picked.empty() && uniform(rng, 0.0, 1.0) < 0.8) return picked[uniform_index(rng, picked.size())];
     return choose_grasp(object, initial_pose_[object], rng);
+  }
+
+  /// sample_manipulation with objects at rest standing in the fixed world as obstacles, each
+  /// (object, pose): the target configuration and the standing trajectory keep clear of them.
+  /// For a motion drawn again where those objects are known to stay (action elimination,
+  /// humanoid/shorten.hpp); the search's samples leave objects to the lazy tests instead.
+  std::optional<std::size_t> sample_manipulation_among(Manipulation::Type type, std::size_t subject, std::size_t grasp,
+                                                       std::size_t pose, task::SampleContext& ctx,
+                                                       const std::vector<std::pair<std::size_t, std::size_t>>& objects) {
+    struct Obstacles {  // removed again however the sampler returns
+      Backend& world;
+      std::vector<collision::ObjectId> ids;
+      ~Obstacles() {
+        for (const collision::ObjectId id : ids) world.remove_object(id);
+      }
+    } added{world_.statics, {}};
+    for (const auto& [object, at] : objects)
+      added.ids.push_back(world_.statics.add_object("", collision::Box{sc_.objects[object].size}, rec_.poses[at].world_T_object));
+    return sample_manipulation(type, subject, grasp, pose, ctx);
   }
 
   /// A Pick, Place or Press: the whole-body target configuration (Algorithm 2, then the feet

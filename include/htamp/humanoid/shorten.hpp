@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <optional>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "htamp/core/random.hpp"
@@ -178,12 +179,16 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
       blocked = i != m.subject && now[domain.o(i)] && !geo.object_clear_of(target, geo.records().poses[now[domain.o(i)]->id]);
     if (blocked && t == place_template) return false;
     const int draws = blocked ? std::min(resamples, 2) : resamples;
+    // Drawn with the objects that stay as obstacles, so that the motion keeps clear of them.
+    std::vector<std::pair<std::size_t, std::size_t>> staying;
+    for (std::size_t i = 0; i < geo.object_count(); ++i)
+      if (i != m.subject && now[domain.o(i)]) staying.emplace_back(i, now[domain.o(i)]->id);
     for (int k = 0; k < draws && !stop.should_stop(); ++k) {
       std::size_t grasp = m.grasp;
       if (t == place_template && now[D::g]) grasp = now[D::g]->id;
       else if (t == pick_template && (blocked || k % 2 == 1)) grasp = geo.choose_grasp(m.subject, pose, rng);
       task::SampleContext ctx{rng, stop};
-      const auto again = geo.sample_manipulation(m.type, m.subject, grasp, pose, ctx);
+      const auto again = geo.sample_manipulation_among(m.type, m.subject, grasp, pose, ctx, staying);
       if (again && fits(*again)) return true;
     }
     return false;
