@@ -150,6 +150,11 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                    "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json;--heuristic;lama"
                    -DEXPECT=2 "-DMATCH=--heuristic must be rb .red-black., ff, add or max, not .lama."
                    -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
+  add_test(NAME cli/elimination_draws_bad_value
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan>
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json;--elimination-draws;-2"
+                   -DEXPECT=2 "-DMATCH=--elimination-draws must be a whole number in .-1, 1000., not .-2."
+                   -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
   # A URDF variant of the DRC-HUBO planned and validated; its grasp seeds saved and read back.
   add_test(NAME cli/urdf_variant_and_seed_file
            COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan> -DVALIDATE=$<TARGET_FILE:htamp-validate>
