@@ -1,5 +1,6 @@
 #pragma once
-// Post-search plan shortening: loops that differ only in where the robot stands.
+// Post-search plan shortening: loops that differ only in where the robot stands, then needless
+// actions.
 //
 // The search drops a loop that comes back to the very same state (task::loop_free). It keeps one
 // that comes back to the same world, hand and grasp with the robot at another stance: a block put
@@ -10,14 +11,15 @@
 // the rest of the plan stays applicable and reaches the same goal; the planner re-validates the
 // shortened plan before it returns it.
 //
-// Then action elimination (Fink and Yang's greedy form, as planners post-process plans): a block
-// moved out of the way of a hand that never needed it, or a button pressed to no purpose, is an
-// action the rest of the plan can do without. A candidate plan drops it, joins the walks around
-// it into one walk planned now, and is replayed from the start with every condition tested again
-// (task::Problem); it replaces the plan when it is applicable and reaches the goal.
+// Then action elimination, the greedy pass with which classical planners post-process plans: a
+// block moved out of the way of a hand that never needed it, or a button pressed to no purpose,
+// is an action the rest of the plan can do without. A candidate plan drops it, joins the walks
+// around it into one walk (deferred: the planner plans it when it builds the plan), and is
+// replayed from the start with every condition tested again (task::Problem); it replaces the plan
+// when it is applicable and reaches the goal. The planner validates the result as above.
 
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <optional>
 #include <set>
 #include <utility>
@@ -102,11 +104,11 @@ namespace detail_shorten {
 inline std::size_t stance_of(const task::ActionSpec<Value>& step) { return step.args[0].id; }
 
 /// `steps` without the steps marked in `drop`, replayed from the start. The walks between two
-/// kept actions become one walk, planned now, where the robot no longer arrives where the next
-/// action stands. A Pick or Place whose motion now meets an object that stayed where it was is
-/// sampled again (the same object, grasp and pose; up to `resamples` draws, from any stance).
-/// nullopt when a walk has no route, a motion has no clear draw, or the result does not replay
-/// to the goal.
+/// kept actions become one deferred walk where the robot no longer arrives where the next action
+/// stands. A Pick or Place whose motion now meets an object that stayed where it was is taken
+/// from the motions already drawn for it, else drawn again (up to `resamples` draws, from any
+/// stance, around the objects that stay; once per motion and arrangement of objects, `drawn`).
+/// nullopt when a motion has no clear draw or the result does not replay to the goal.
 template <class Geometry>
 std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& domain,
                                 task::Problem<HumanoidDomain<Geometry>>& problem, const TaskPlan& plan,
@@ -173,7 +175,7 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
     // Where the motion's target meets an object that stays, the hand cannot end there with this
     // grasp from any stance: a Place is not drawn again, a Pick only with fresh grasps, twice.
     Manipulation target = m;
-    target.trajectory.erase(target.trajectory.begin(), target.trajectory.end() - 1);
+    if (!target.trajectory.empty()) target.trajectory.erase(target.trajectory.begin(), target.trajectory.end() - 1);
     bool blocked = false;
     for (std::size_t i = 0; i < geo.object_count() && !blocked; ++i)
       blocked = i != m.subject && now[domain.o(i)] && !geo.object_clear_of(target, geo.records().poses[now[domain.o(i)]->id]);
@@ -193,16 +195,31 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
     }
     return false;
   };
+  // One walk from where the robot stands to stance `to`, deferred: the planner plans it in the
+  // world of its state when it builds the plan, so a drop that does not replay costs no route.
+  const auto walk_to = [&](std::size_t to) {
+    const auto& now = out.states.back();
+    const std::size_t from = now[D::r]->id;
+    if (from == to) return true;
+    const bool holding = now[D::h].has_value();
+    const std::size_t grasp = holding ? now[D::g]->id : 0;
+    auto& routes = geo.records().routes;
+    routes.push_back(Route{from, to, holding, grasp, true, {}, {}, 0.0});
+    const Value route = Value::route(routes.size() - 1);
+    return holding ? take({move_holding_template, {Value::stance(from), Value::stance(to), *now[D::h], *now[D::g], route}})
+                   : take({move_template, {Value::stance(from), Value::stance(to), route}});
+  };
   for (std::size_t i = 0; i < kept.size();) {
     std::size_t j = i;
     while (j < kept.size() && is_walk(kept[j].template_id)) ++j;
     if (j < kept.size() && !make_fit(kept[j])) return std::nullopt;
-    if (j == i) {
-      if (!take(kept[i++])) return std::nullopt;
+    if (j == i) {  // no walk before it: one where a motion drawn again stands elsewhere
+      if (!walk_to(stance_of(kept[i])) || !take(kept[i])) return std::nullopt;
+      ++i;
       continue;
     }
     // A run of walks: kept as it is when it starts where the robot stands and ends where the next
-    // action stands, else one walk planned now in the world of the state before it.
+    // action stands, holding what the hand holds; else one walk.
     const auto& now = out.states.back();
     const std::size_t from = now[D::r]->id;
     const std::size_t to = j < kept.size() ? stance_of(kept[j]) : kept[j - 1].args[1].id;
@@ -219,17 +236,7 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
       continue;
     }
     i = j;
-    if (from == to) continue;
-    // Deferred: the planner plans it in the world of its state when it builds the plan, so a
-    // drop that does not replay costs no route.
-    const bool holding = now[D::h].has_value();
-    const std::size_t grasp = holding ? now[D::g]->id : 0;
-    auto& routes = geo.records().routes;
-    routes.push_back(Route{from, to, holding, grasp, true, {}, {}, 0.0});
-    const Value route = Value::route(routes.size() - 1);
-    const bool ok = holding ? take({move_holding_template, {Value::stance(from), Value::stance(to), *now[D::h], *now[D::g], route}})
-                            : take({move_template, {Value::stance(from), Value::stance(to), route}});
-    if (!ok) return std::nullopt;
+    if (!walk_to(to)) return std::nullopt;
   }
   if (!problem.goal_holds(s)) return std::nullopt;
   return out;
