@@ -187,14 +187,23 @@ int main(int argc, char** argv) {
     else if (a == "--searches" && has_value) set.searches = bench::split_list(argv[++i]);
     else if (a == "--robot" && has_value) robots = bench::split_list(argv[++i]);
     else if (a == "--optimize" && has_value) set.optimize = std::atof(argv[++i]);
-    else if (a == "--elimination-draws" && has_value) set.elimination_draws = std::atoi(argv[++i]);
+    else if (a == "--elimination-draws" && has_value) {
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const long d = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || d < -1 || d > 1000) {
+        std::fprintf(stderr, "bench_scenarios: --elimination-draws expects a whole number in -1..1000, got \"%s\"\n", v.c_str());
+        return 2;
+      }
+      set.elimination_draws = static_cast<int>(d);
+    }
     else {
       std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs] [--optimize S] [--elimination-draws D]\n");
       return 2;
     }
   }
-  if (set.trials < 1 || !(set.time_limit > 0) || !(set.optimize >= 0) || set.elimination_draws < -1) {
-    std::fprintf(stderr, "bench_scenarios: --trials must be >= 1, --time-limit > 0, --optimize >= 0 and --elimination-draws >= -1\n");
+  if (set.trials < 1 || !(set.time_limit > 0) || !(set.optimize >= 0)) {
+    std::fprintf(stderr, "bench_scenarios: --trials must be >= 1, --time-limit > 0 and --optimize >= 0\n");
     return 2;
   }
   for (const std::string& r : robots)

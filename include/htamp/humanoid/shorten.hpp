@@ -168,23 +168,23 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
       if (t == place_template && now[D::g] && c.grasp != now[D::g]->id) continue;
       if (fits(index)) return true;
     }
-    // New motions are drawn once for a motion and the objects' poses around it.
+    // The objects that stay where they are, as (object, pose): new motions are drawn once for a
+    // motion and this arrangement, with these objects as obstacles so that they keep clear of them.
+    std::vector<std::pair<std::size_t, std::size_t>> staying;
+    for (std::size_t i = 0; i < geo.object_count(); ++i)
+      if (i != m.subject && now[domain.o(i)]) staying.emplace_back(i, now[domain.o(i)]->id);
     std::vector<std::size_t> key{static_cast<std::size_t>(m.type), m.subject, pose};
-    for (std::size_t i = 0; i < geo.object_count(); ++i) key.push_back(now[domain.o(i)] ? now[domain.o(i)]->id : D::npos);
+    for (const auto& [object, where] : staying) key.insert(key.end(), {object, where});
     if (!drawn.insert(std::move(key)).second) return false;
     // Where the motion's target meets an object that stays, the hand cannot end there with this
     // grasp from any stance: a Place is not drawn again, a Pick only with fresh grasps, twice.
     Manipulation target = m;
     if (!target.trajectory.empty()) target.trajectory.erase(target.trajectory.begin(), target.trajectory.end() - 1);
-    bool blocked = false;
-    for (std::size_t i = 0; i < geo.object_count() && !blocked; ++i)
-      blocked = i != m.subject && now[domain.o(i)] && !geo.object_clear_of(target, geo.records().poses[now[domain.o(i)]->id]);
+    const bool blocked = std::any_of(staying.begin(), staying.end(), [&](const auto& stays) {
+      return !geo.object_clear_of(target, geo.records().poses[stays.second]);
+    });
     if (blocked && t == place_template) return false;
     const int draws = blocked ? std::min(resamples, 2) : resamples;
-    // Drawn with the objects that stay as obstacles, so that the motion keeps clear of them.
-    std::vector<std::pair<std::size_t, std::size_t>> staying;
-    for (std::size_t i = 0; i < geo.object_count(); ++i)
-      if (i != m.subject && now[domain.o(i)]) staying.emplace_back(i, now[domain.o(i)]->id);
     for (int k = 0; k < draws && !stop.should_stop(); ++k) {
       std::size_t grasp = m.grasp;
       if (t == place_template && now[D::g]) grasp = now[D::g]->id;
