@@ -113,12 +113,14 @@ if(HTAMP_BUILD_TESTS)
   enable_testing()
 endif()
 if(HTAMP_BUILD_EXAMPLES OR HTAMP_BUILD_TESTS OR HTAMP_BUILD_BENCHMARKS)
+  # In this order: Ninja starts the ready units in the order of the build file, and the programs'
+  # precompiled header (src/), the robots' unit and the planner's are the longest.
   add_subdirectory(src)              # htamp_compiled: heavy non-template functions, compiled once
   add_subdirectory(tools/instances)  # htamp_instances: what the programs below share, compiled once
 endif()
 if(HTAMP_BUILD_EXAMPLES)
-  add_subdirectory(examples)
   add_subdirectory(tools)  # htamp-plan and htamp-validate, into build/bin/
+  add_subdirectory(examples)
 endif()
 if(HTAMP_BUILD_TESTS)
   add_subdirectory(tests)  # after tools/: some tests run the command-line programs

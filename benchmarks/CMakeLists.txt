@@ -6,6 +6,7 @@ foreach(src IN LISTS HTAMP_BENCH_SOURCES)
   get_filename_component(group ${src} NAME_WE)
   add_executable(bench_${group} ${src})
   target_link_libraries(bench_${group} PRIVATE htamp_instances benchmark::benchmark htamp_warnings)
+  htamp_use_programs_pch(bench_${group})
   target_include_directories(bench_${group} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(bench_${group} PRIVATE HTAMP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                                                     HTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,7 @@ target_link_libraries(htamp-validate PRIVATE htamp_instances_validate)
 foreach(tool IN LISTS HTAMP_TOOLS)
   target_link_libraries(${tool} PRIVATE htamp_instances_robots htamp_warnings)
   set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  htamp_use_programs_pch(${tool})
 endforeach()
 
 if(HTAMP_INSTALL)

@@ -16,6 +16,7 @@
 #include "htamp/kinematics/urdf.hpp"
 #include "htamp/constraints/constraints.hpp"
 #include "htamp/ik/localized_ik.hpp"
+#include "htamp/ik/grasp_seeds.hpp"
 #include "htamp/ik/seed_store.hpp"
 #include "htamp/ik/whole_body_ik.hpp"
 #include "htamp/collision/concepts.hpp"

@@ -11,6 +11,7 @@
 #include "htamp/constraints/tsr.hpp"
 #include "htamp/ik/stance_check.hpp"
 #include "htamp/ik/localized_ik.hpp"
+#include "htamp/ik/grasp_seeds.hpp"
 #include "htamp/ik/seed_store.hpp"
 #include "htamp/ik/whole_body_ik.hpp"
 #include "htamp/kinematics/kinematics.hpp"

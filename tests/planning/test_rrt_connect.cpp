@@ -59,8 +59,8 @@ TEST_CASE("RRT-connect solves the maze; the path is valid when re-checked densel
 
 TEST_CASE("RRT-connect plans a planar 3-link arm around boxes", "[planning][rrt]") {
   const auto space = toy::arm_space();
-  const double res = 0.02;
-  DiscreteMotionValidator validator(space, toy::arm_checker(res), res);
+  const double arm_res = 0.02;
+  DiscreteMotionValidator validator(space, toy::arm_checker(arm_res), arm_res);
   RrtConnect planner(space, validator);
   const toy::Joint3::State from(-0.8, 0, 0), to(2.2, 0, 0);
   REQUIRE(validator.is_valid(from));
@@ -72,7 +72,7 @@ TEST_CASE("RRT-connect plans a planar 3-link arm around boxes", "[planning][rrt]
     REQUIRE(path);
     CHECK(path->front() == from);
     CHECK(path->back() == to);
-    CHECK(dense_valid(space, *path, toy::arm_exact_checker(), res / 10));
+    CHECK(dense_valid(space, *path, toy::arm_exact_checker(), arm_res / 10));
   }
 }
 
@@ -130,7 +130,7 @@ TEST_CASE("the same seed gives the same path; kd-tree and linear scan agree", "[
 TEST_CASE("RRT-connect in SE(2) with a wrapping yaw", "[planning][rrt]") {
   // A 0.6 x 0.2 bar (corners) that must turn to pass a 0.45 wide slot in a wall at x = 5.
   const SE2Space space(0, 10, 0, 4, 0.32);
-  const double res = 0.02;
+  const double bar_res = 0.02;
   auto checker = [](const Pose2& p) {
     const double c = std::cos(p.yaw), s = std::sin(p.yaw);
     for (double u : {-0.3, 0.0, 0.3})
@@ -140,7 +140,7 @@ TEST_CASE("RRT-connect in SE(2) with a wrapping yaw", "[planning][rrt]") {
       }
     return true;
   };
-  DiscreteMotionValidator validator(space, checker, res);
+  DiscreteMotionValidator validator(space, checker, bar_res);
   RrtConnect planner(space, validator);
   Rng rng(5);
   const auto path = planner.plan(Pose2{1, 2, pi / 2}, Pose2{9, 2, -pi + 0.2},

@@ -2,6 +2,7 @@
 // The definitions of robots/drchubo/robot.hpp's HTAMP_DECL functions (config.hpp: inline through
 // the header, or compiled once by src/robots.cpp).
 #include "htamp/robots/drchubo/robot.hpp"
+#include "htamp/ik/grasp_seeds.hpp"
 
 namespace htamp::drchubo {
 

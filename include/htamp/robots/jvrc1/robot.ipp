@@ -2,6 +2,7 @@
 // The definitions of robots/jvrc1/robot.hpp's HTAMP_DECL functions (config.hpp: inline through the
 // header, or compiled once by src/robots.cpp).
 #include "htamp/robots/jvrc1/robot.hpp"
+#include "htamp/ik/grasp_seeds.hpp"
 
 namespace htamp::jvrc1 {
 

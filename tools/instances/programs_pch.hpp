@@ -1,0 +1,19 @@
+#pragma once
+// The precompiled header of the project's programs (tools, examples, benchmarks, the instances and
+// src/ itself) when the compiler is clang (tools/instances/CMakeLists.txt): the library headers they include
+// between them, parsed and their templates instantiated once instead of in each unit. Not with
+// g++, whose precompiled header still compiles every inline function's templates in each unit that
+// includes it.
+#include <nlohmann/json.hpp>
+
+#include "htamp/backends/fcl/backend.hpp"
+#include "htamp/humanoid/planner.hpp"
+#include "htamp/humanoid/validate.hpp"
+#include "htamp/io/plan_file.hpp"
+#include "htamp/io/replay_html.hpp"
+#include "htamp/io/scenario_file.hpp"
+#include "htamp/io/seeds.hpp"
+#include "htamp/io/svg.hpp"
+#include "htamp/robots/bundled.hpp"
+#include "htamp/robots/drchubo/robot.hpp"
+#include "htamp/robots/jvrc1/robot.hpp"
