@@ -12,13 +12,18 @@ if(HTAMP_SANITIZE)
   target_compile_definitions(htamp_catch_main PUBLIC HTAMP_TEST_SANITIZED=1)  # tests that only cost time skip
 endif()
 
-# One precompiled header (Eigen and Catch2) shared by every test target (REUSE_FROM). Not the
-# library itself: a header-only library's inline functions instantiate their templates in every unit
-# that includes them, used or not, so a precompiled <htamp/htamp.hpp> made each unit pay for all of
-# it (an empty unit including it takes ~75 s of template instantiation).
+# One precompiled header shared by every test target (REUSE_FROM): Eigen and Catch2, and with clang
+# also the library headers the programs precompile (tools/instances/programs_pch.hpp). Not the
+# library with g++: there a header-only library's inline functions instantiate their templates in
+# every unit that includes them, used or not, so a precompiled <htamp/htamp.hpp> made each unit pay
+# for all of it (an empty unit including it took ~75 s of template instantiation). clang
+# instantiates them once, in the header (-fpch-instantiate-templates).
 add_library(htamp_test_pch OBJECT support/pch.cpp)
 target_link_libraries(htamp_test_pch PRIVATE htamp_catch_main)
 target_precompile_headers(htamp_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <catch2/catch.hpp>)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_precompile_headers(htamp_test_pch PRIVATE ${PROJECT_SOURCE_DIR}/tools/instances/programs_pch.hpp)
+endif()
 # Folders whose files define the same helper names, kept as one unit per file.
 set(HTAMP_TEST_NO_UNITY fuzz)
 
