@@ -10,3 +10,10 @@ else()
 endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE htamp::htamp)
+# A downstream planner (plan.cpp), built where the tests ask for it (tests/install/run: the
+# installed package), since it compiles the planner's templates.
+option(HTAMP_CONSUMER_PLAN "also build consumer_plan" OFF)
+if(HTAMP_CONSUMER_PLAN)
+  add_executable(consumer_plan plan.cpp)
+  target_link_libraries(consumer_plan PRIVATE htamp::htamp)
+endif()
