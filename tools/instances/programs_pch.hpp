@@ -8,6 +8,7 @@
 
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/humanoid/planner.hpp"
+#include "htamp/humanoid/robot_ref.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan_file.hpp"
 #include "htamp/io/replay_html.hpp"

@@ -1,18 +1,30 @@
 // The bundled robots' plan checkers in the FCL backend, instantiated once for every program that
 // links htamp_instances (instances.hpp declares them; programs.hpp's instances::validate calls
-// them). One unit for all robots, as plan_fcl.cpp.
-#include "htamp/backends/fcl/backend.hpp"
-#include "htamp/humanoid/validate.hpp"
-#include "htamp/robots/drchubo/robot.hpp"
-#include "htamp/robots/jvrc1/robot.hpp"
-#include "programs.hpp"
+// them). One instance for both robots, through humanoid::SphericalRobotRef, as plan_fcl.cpp.
+#include "instances.hpp"
 
 namespace htamp::humanoid {
 
-template ValidationReport validate_plan<backends::FclBackend, drchubo::Robot>(
-    const drchubo::Robot&, const io::Scenario&, const io::Plan&, const ValidateOptions&, const backends::FclBackend&);
-template ValidationReport validate_plan<backends::FclBackend, jvrc1::Robot>(
-    const jvrc1::Robot&, const io::Scenario&, const io::Plan&, const ValidateOptions&, const backends::FclBackend&);
+template ValidationReport validate_plan<backends::FclBackend, SphericalRobotRef>(
+    const SphericalRobotRef&, const io::Scenario&, const io::Plan&, const ValidateOptions&, const backends::FclBackend&);
+
+template <>
+ValidationReport validate_plan<backends::FclBackend, drchubo::Robot>(const drchubo::Robot& robot,
+                                                                     const io::Scenario& scenario,
+                                                                     const io::Plan& plan,
+                                                                     const ValidateOptions& options,
+                                                                     const backends::FclBackend& prototype) {
+  return validate_plan<backends::FclBackend>(SphericalRobotRef(robot), scenario, plan, options, prototype);
+}
+
+template <>
+ValidationReport validate_plan<backends::FclBackend, jvrc1::Robot>(const jvrc1::Robot& robot,
+                                                                   const io::Scenario& scenario,
+                                                                   const io::Plan& plan,
+                                                                   const ValidateOptions& options,
+                                                                   const backends::FclBackend& prototype) {
+  return validate_plan<backends::FclBackend>(SphericalRobotRef(robot), scenario, plan, options, prototype);
+}
 
 }  // namespace htamp::humanoid
 
