@@ -11,8 +11,19 @@ file(STRINGS include/htamp/version.hpp htamp_version_lines REGEX "#define HTAMP_
 foreach(part MAJOR MINOR PATCH)
   string(REGEX REPLACE ".*HTAMP_VERSION_${part} ([0-9]+).*" "\\1" htamp_version_${part} "${htamp_version_lines}")
 endforeach()
+# Whether the Release flags are CMake's defaults, not the user's (read before project() sets them).
+if(NOT DEFINED CMAKE_CXX_FLAGS_RELEASE)
+  set(htamp_default_release_flags ON)
+endif()
 project(htamp VERSION ${htamp_version_MAJOR}.${htamp_version_MINOR}.${htamp_version_PATCH} LANGUAGES CXX
         DESCRIPTION "Humanoid task-and-motion planning with hybrid backward-forward search")
+# htamp's own clang builds optimize at -O2, not CMake's -O3: the same plans at the same planning
+# time (within 3 %, docs/testing.md), and the planner's units compile in a sixth less time. Only
+# when htamp is the top project and the user gave no Release flags.
+if(htamp_default_release_flags AND CMAKE_CXX_COMPILER_ID MATCHES "Clang"
+   AND CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags used by the CXX compiler during RELEASE builds." FORCE)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

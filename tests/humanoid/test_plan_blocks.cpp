@@ -6,10 +6,13 @@
 #include <cmath>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "htamp/backends/fcl/backend.hpp"
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/constraints/tsr.hpp"
 #include "htamp/humanoid/planner.hpp"
+#include "htamp/humanoid/robot_ref.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/plan_file.hpp"
 #include "htamp/io/scenario_file.hpp"
@@ -94,6 +97,19 @@ TEST_CASE("blocks: planned in the primitive backend and in FCL's own narrow phas
   for (const auto& v : rp.violations) UNSCOPED_INFO(v.describe());
   CHECK(rp.valid());
   CHECK(validator_calls.load() > 1000);  // the validator's pairs went through FCL
+
+  // The same robot through a RobotRef (what the bundled instances plan with) gives the same plan
+  // file, but for its timings.
+  const humanoid::PlanOutcome via_ref =
+      humanoid::plan_scenario<backends::PrimitiveBackend>(humanoid::SphericalRobotRef(robot), sc, options);
+  REQUIRE(via_ref.solved());
+  auto without_stats = [](const io::Plan& p) {
+    nlohmann::json j = nlohmann::json::parse(io::write_plan(p));
+    j.erase("stats");
+    return j;
+  };
+  CHECK(without_stats(via_ref.plan) == without_stats(primitive.plan));
+  CHECK(via_ref.plan.actions.size() == primitive.plan.actions.size());
 
   std::atomic<std::uint64_t> planner_calls{0};
   const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly, &planner_calls});

@@ -19,6 +19,17 @@
 #include "htamp/robots/jvrc1/robot.hpp"
 #include "programs.hpp"
 
+namespace htamp::ik {
+
+// Algorithm 1 for the bundled robots' limb solvers, compiled once in src/robots.cpp (the robots'
+// seeds call it too); the planner's units then do not compile it again.
+extern template std::optional<VectorX> solve_whole_body_ik_for_grasp<kin::Model, SphericalLegIk, SphericalArmIk>(
+    const kin::Model&, const HumanoidLimbs<SphericalLegIk, SphericalArmIk>&, const StanceConstraints&,
+    const Eigen::Ref<const VectorX>&, WholeBodyIkData<kin::Model>&, const WholeBodyIkParams&,
+    const SelfCollisionCheck&);
+
+}  // namespace htamp::ik
+
 namespace htamp::humanoid {
 
 extern template PlanOutcome plan_scenario<backends::FclBackend, SphericalRobotRef>(
