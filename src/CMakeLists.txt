@@ -6,11 +6,11 @@
 # all their units see the same declarations; a consumer of the package gets the header-only
 # library unless it does the same. It compiles URDF loading and the robots, so it needs every
 # component (htamp::humanoid).
-# With clang the programs' units share one precompiled header of the library (tools/instances/programs_pch.hpp,
-# REUSE_FROM; CMake adds -fpch-instantiate-templates): each of htamp-plan's units parsed the same
-# headers again, 4 to 13 s each. Its targets must have the same definitions and options as this one.
-# Not with g++ (programs_pch.hpp says why). Defined first, with src/ the first folder of the build:
-# Ninja starts ready units in the order of the build file.
+# With clang the programs' units share one precompiled header of the library
+# (tools/instances/programs_pch.hpp, REUSE_FROM; CMake adds -fpch-instantiate-templates): each of
+# htamp-plan's units parsed the same headers again, 4 to 13 s each. Its targets must have the same
+# definitions and options as this one. Not with g++ (programs_pch.hpp says why). Defined first, with
+# src/ the first folder of the build: Ninja starts ready units in the order of the build file.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_library(htamp_programs_pch OBJECT ${PROJECT_SOURCE_DIR}/tools/instances/programs_pch.cpp)
   target_link_libraries(htamp_programs_pch PRIVATE htamp::humanoid htamp_warnings)

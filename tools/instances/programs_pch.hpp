@@ -1,9 +1,10 @@
 #pragma once
-// The precompiled header of the project's programs (tools, examples, benchmarks, the instances and
-// src/ itself) when the compiler is clang (tools/instances/CMakeLists.txt): the library headers they include
-// between them, parsed and their templates instantiated once instead of in each unit. Not with
-// g++, whose precompiled header still compiles every inline function's templates in each unit that
-// includes it.
+// The precompiled header of the project's programs (tools, examples, benchmarks, the instances
+// and src/) when the compiler is clang (defined in src/CMakeLists.txt; the test targets' header
+// includes it too): the library headers they include between them, parsed and their templates
+// instantiated once instead of in each unit. Not with g++, whose precompiled header still compiles
+// every inline function's templates in each unit that includes it. With clang a program's unit
+// thus sees every library header; g++ builds the library's consumers (tests/install/) without it.
 #include <nlohmann/json.hpp>
 
 #include "htamp/backends/fcl/backend.hpp"
