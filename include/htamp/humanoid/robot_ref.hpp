@@ -6,6 +6,7 @@
 // limbs, geometry, posture, seeds) are references into the robot; the rest goes through a table of
 // functions, called a few times per sample. The robot must outlive the RobotRef.
 
+#include <concepts>
 #include <string_view>
 
 #include "htamp/collision/robot_geometry.hpp"
