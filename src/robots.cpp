@@ -33,4 +33,3 @@ template std::optional<VectorX> solve_whole_body_ik_for_grasp<kin::Model, Spheri
     const SelfCollisionCheck&);
 
 }  // namespace htamp::ik
-
