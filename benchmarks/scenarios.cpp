@@ -226,7 +226,8 @@ int main(int argc, char** argv) {
   std::printf("\ntime: median (MAD) of every run, a failed run at the limit (%.0f s); the rest: of the solved runs\n",
               set.time_limit);
   std::printf("steps/bound: median (max) over the plans of footsteps over the footstep bound (walking each route segment facing\n"
-              "along it, turning on the spot); route/lower: the largest route over the shortest path of the walking volume's\n"
+              "along it, turning on the spot; a passage the walking box fits facing neither way is walked at the heading that\n"
+              "fits and costs the fewest steps); route/lower: the largest route over the shortest path of the walking volume's\n"
               "inscribed disc between its ends (benchmarks/support/plan_quality.hpp)\n");
   std::printf("%-8s %-8s %-9s %-6s %8s %18s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search", "success",
               "time median (MAD)", "plan length", "paper", "footsteps ms", "footsteps", "per m", "execution", "overhead");

@@ -4,8 +4,11 @@
 //  - footstep_bound(route): the footsteps of walking the route's polyline as a humanoid walks it:
 //    for each segment, turn on the spot to face along it (or straight away from it, stepping
 //    backwards, whichever is fewer steps), walk it in full steps, and at the end turn to the
-//    route's final heading and square up. A plan's footsteps over the sum of its routes' bounds
-//    says how much it sidesteps and shuffles.
+//    route's final heading and square up. Where the walking volume's footprint fits between the
+//    walls neither facing along the segment nor away from it (a passage narrower than the volume
+//    is wide), that stretch is walked at the heading that fits there and costs the fewest steps. A
+//    plan's footsteps over the sum of its routes' bounds says how much it sidesteps and shuffles
+//    where it need not.
 //  - shortest_disc_route(from, to): a lower bound on the length of any walkable route between two
 //    stances: the shortest path of the disc inscribed in the walking volume (about the base frame)
 //    among the footprints of the obstacles, tables and the force fields on at that point of the
@@ -29,21 +32,24 @@
 namespace htamp::bench {
 
 /// Footsteps of walking `route` facing along each segment (or away from it), turning on the spot
-/// between segments and to the final heading, plus the step that squares the feet up.
-inline double footstep_bound(const std::vector<htamp::Pose2>& route, const htamp::walking::FootstepParams& p) {
+/// between segments and to the final heading, plus the step that squares the feet up. `fits(p)`
+/// says whether the walking volume may stand at p. Where it fits at neither heading along a
+/// segment (checked every centimetre), that stretch is walked at whatever heading fits there and
+/// costs the fewest steps, each centimetre at its own best heading (forward, backward and lateral
+/// step limits), and the stretch is turned to at the heading of its middle.
+template <class Fits>
+double footstep_bound(const std::vector<htamp::Pose2>& route, const htamp::walking::FootstepParams& p, Fits fits) {
   using htamp::angle_difference;
+  using htamp::pi;
+  using htamp::wrap_angle;
   if (route.size() < 2) return 0;
-  // Per heading choice (0 facing along the segment, 1 facing away) the fewest steps so far.
+  // Per heading choice (0 and 1: the two headings a stretch may be walked at) the fewest steps so
+  // far, and the heading it ends at.
   std::array<double, 2> best{0, std::numeric_limits<double>::infinity()};
   std::array<double, 2> heading{route.front().yaw, route.front().yaw};
   bool moved = false;
   const auto turn_steps = [&](double a, double b) { return std::ceil(std::abs(angle_difference(a, b)) / p.max_turn - 1e-9); };
-  for (std::size_t i = 1; i < route.size(); ++i) {
-    const double dx = route[i].x - route[i - 1].x, dy = route[i].y - route[i - 1].y, d = std::hypot(dx, dy);
-    if (d < 1e-6) continue;
-    const double along = std::atan2(dy, dx);
-    const std::array<double, 2> face{along, htamp::wrap_angle(along + htamp::pi)};
-    const std::array<double, 2> walk{std::ceil(d / p.max_forward - 1e-9), std::ceil(d / p.max_backward - 1e-9)};
+  const auto walk_stretch = [&](const std::array<double, 2>& face, const std::array<double, 2>& walk) {
     std::array<double, 2> next{};
     for (int k = 0; k < 2; ++k) {
       next[k] = std::numeric_limits<double>::infinity();
@@ -53,9 +59,94 @@ inline double footstep_bound(const std::vector<htamp::Pose2>& route, const htamp
     best = next;
     heading = face;
     moved = true;
+  };
+  // Steps per metre of travel at angle psi to the heading, and the psi in [0, pi] (either side)
+  // that fits at (x, y) and costs the fewest; pure sideways when none fits (the plan stood there).
+  const auto per_metre = [&](double psi) {
+    const double c = std::cos(psi);
+    return std::max(c >= 0 ? c / p.max_forward : -c / p.max_backward, std::abs(std::sin(psi)) / p.max_lateral);
+  };
+  const auto best_psi = [&](double x, double y, double along) {
+    double arg = 0.5 * pi, cost = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 90; ++k) {
+      const double psi = k * pi / 90;
+      const double c = per_metre(psi);
+      if (c < cost && (fits(htamp::Pose2{x, y, wrap_angle(along - psi)}) || fits(htamp::Pose2{x, y, wrap_angle(along + psi)})))
+        arg = psi, cost = c;
+    }
+    return std::pair{arg, std::isfinite(cost) ? cost : per_metre(0.5 * pi)};
+  };
+  constexpr double sample = 0.01;         // m between the fit checks along a segment
+  constexpr double end_clearance = 0.3;   // m from either end of the route where no passage is taken
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    const double dx = route[i].x - route[i - 1].x, dy = route[i].y - route[i - 1].y, d = std::hypot(dx, dy);
+    if (d < 1e-6) continue;
+    const double along = std::atan2(dy, dx);
+    const int n = std::max(1, static_cast<int>(std::ceil(d / sample)));
+    const auto point = [&](int k) {
+      const double t = (k + 0.5) / n;
+      return std::pair{route[i - 1].x + t * dx, route[i - 1].y + t * dy};
+    };
+    // A passage: blocked at both headings along the segment, away from the route's ends (by a
+    // stance the plan chooses how to come in, and the forward walk and turns are what it owes).
+    const auto blocked = [&](int k) {
+      const auto [x, y] = point(k);
+      if (std::hypot(x - route.front().x, y - route.front().y) < end_clearance ||
+          std::hypot(x - route.back().x, y - route.back().y) < end_clearance)
+        return false;
+      return !fits(htamp::Pose2{x, y, along}) && !fits(htamp::Pose2{x, y, wrap_angle(along + pi)});
+    };
+    // Stretches of the segment: runs of samples blocked at both headings along it, or not.
+    int k0 = 0;
+    bool run_blocked = blocked(0);
+    for (int k = 1; k <= n; ++k) {
+      const bool b = k < n && blocked(k);
+      if (k < n && b == run_blocked) continue;
+      const double length = d * (k - k0) / n;
+      if (!run_blocked) {
+        walk_stretch({along, wrap_angle(along + pi)},
+                     {std::ceil(length / p.max_forward - 1e-9), std::ceil(length / p.max_backward - 1e-9)});
+      } else {
+        double steps = 0;
+        for (int j = k0; j < k; ++j) {
+          const auto [x, y] = point(j);
+          steps += (d / n) * best_psi(x, y, along).second;
+        }
+        const auto [x, y] = point((k0 + k) / 2);
+        const double psi = best_psi(x, y, along).first;
+        const double walk = std::ceil(steps - 1e-9);
+        walk_stretch({wrap_angle(along - psi), wrap_angle(along + psi)}, {walk, walk});
+      }
+      k0 = k;
+      run_blocked = b;
+    }
   }
   if (!moved) return turn_steps(route.front().yaw, route.back().yaw) + 1;
   return std::min(best[0] + turn_steps(heading[0], route.back().yaw), best[1] + turn_steps(heading[1], route.back().yaw)) + 1;
+}
+inline double footstep_bound(const std::vector<htamp::Pose2>& route, const htamp::walking::FootstepParams& p) {
+  return footstep_bound(route, p, [](const htamp::Pose2&) { return true; });
+}
+
+/// Whether the plan's walking footprint (its box about the base frame, or its disc) stands at `at`
+/// inside the room, clear of the walls: the obstacles and the force fields on in `w` that are at
+/// least `wall_height` tall. Lower ones (tables, pedestals) are left out: the planner checks the
+/// volume in 3-D, and the arms may reach over them, so a footprint test there would call blocked
+/// what the robot can walk. This makes the test never stricter than the planner's check.
+inline constexpr double wall_height = 1.8;  // m: nothing of a standing humanoid passes over it
+inline bool footprint_fits(const htamp::io::Scenario& sc, const htamp::io::WorldState& w,
+                           const htamp::io::WalkingGeometry& g, const htamp::Pose2& at) {
+  if (!g.box) return true;  // a disc turns freely: it never needs to sidestep
+  const htamp::io::Rect2 body{at, htamp::Vector2(0.5 * (*g.box)[0], 0.5 * (*g.box)[1]), 0.0};
+  for (const htamp::Vector2& c : body.corners())
+    if (c.x() < sc.room.min.x() || c.x() > sc.room.max.x() || c.y() < sc.room.min.y() || c.y() > sc.room.max.y()) return false;
+  for (const auto& o : sc.obstacles)
+    if (o.size.z() >= wall_height && htamp::io::overlaps(body, htamp::io::footprint(o))) return false;
+  for (const auto& f : sc.force_fields)
+    if (auto it = w.force_fields.find(f.name); it != w.force_fields.end() && it->second && f.size.z() >= wall_height &&
+                                                htamp::io::overlaps(body, htamp::io::footprint(f)))
+      return false;
+  return true;
 }
 
 namespace detail_quality {
@@ -198,7 +289,9 @@ inline WalkQuality walk_quality(const htamp::io::Scenario& sc, const htamp::io::
     if (route && previous_walk) ++q.walks_after_walks;
     previous_walk = route != nullptr;
     if (!route || route->size() < 2) continue;
-    q.footstep_bound += footstep_bound(*route, p);
+    q.footstep_bound += footstep_bound(*route, p, [&](const htamp::Pose2& at) {
+      return footprint_fits(sc, states[i], plan.walking_geometry, at);
+    });
     const double len = planar_length(*route);
     q.route_metres += len;
     if (len < 0.05) continue;

@@ -210,6 +210,36 @@ TEMPLATE_TEST_CASE("a walk between two tables facing each other turns where it c
   CHECK(planner.route_steps(route) < 45);  // turn round (16), walk 2 m (14), and the short steps out and in
 }
 
+
+// From a table, out through a doorway, to a post (the swap scenario's walk from table B to its
+// switch, seed 20, as the search planned it): the volume can turn neither in the doorway nor by the
+// post, and the long segment between them turns as it goes, walked largely sideways. Cut into
+// pieces, it is walked turning part of the way along and facing where it goes: 84 steps (95 with
+// the segment whole), against 137 as planned.
+TEMPLATE_TEST_CASE("a long segment that turns as it goes is walked facing along it between its ends",
+                   "[walking][route]", backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  // A wall along y = 0.6 with a 1 m doorway at x in [1.5, 2.5], and a post to the south-west.
+  b.add_object("wall_w", col::Box{Vector3(1.45, 0.1, 2.0)}, at(0.775, 0.6, 1.0));
+  b.add_object("wall_e", col::Box{Vector3(0.5, 0.1, 2.0)}, at(2.75, 0.6, 1.0));
+  b.add_object("post", col::Box{Vector3(0.3, 0.3, 0.75)}, at(1.2, -2.1, 0.375));
+  b.add_object("table", col::Box{Vector3(1.0, 0.6, 0.85)}, at(2.0, 1.8, 0.425));
+  const RoomBounds hall{-3, 3, -2.5, 2.5};
+  const WalkingVolume v = slab_volume(0.651, 0.906);  // the DRC-HUBO's walk-ready extent
+  RouteParams rp;
+  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  RoutePlanner<TestType> planner(b, v, hall, rp);
+  const Pose2 from{2.3114, 1.1262, 1.7226}, to{0.6727, -1.8321, -0.7443};
+  std::vector<Pose2> route{from, {2.1141, 0.7574, 2.371}, {1.9574, 0.4895, 2.524}, {0.7656, -1.5084, -0.293}, to};
+  REQUIRE(planner.check_route(route));
+  const double before = planner.route_steps(route);
+  planner.walk_forward(route);
+  require_route_clear(b, v, hall, route);
+  CHECK(route.front() == from);
+  CHECK(route.back() == to);
+  INFO("steps " << before << " -> " << planner.route_steps(route));
+  CHECK(planner.route_steps(route) < 0.65 * before);
+}
 TEMPLATE_TEST_CASE("a passage narrower than the volume's width is passed sideways", "[walking][route]",
                    backends::PrimitiveBackend, backends::FclBackend) {
   TestType b;

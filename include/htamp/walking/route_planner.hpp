@@ -156,7 +156,7 @@ class RoutePlanner {
     std::optional<Star> star;
     std::vector<Pose2> path;
     std::vector<double> cum;
-    std::vector<Pose2> walked;  // walk_forward's scratch
+    std::vector<Pose2> walked, pieces;  // walk_forward's scratch
 
     Impl(const B& backend, const WalkingVolume& volume, const RoomBounds& room, const RouteParams& p)
         : space(room.x_min, room.x_max, room.y_min, room.y_max, p.yaw_weight),
@@ -277,20 +277,41 @@ class RoutePlanner {
     if (!(p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0) || route.size() < 2 ||
         !check_route(route))
       return 0;
-    // Shortest walk in steps over the route's waypoints (dynamic programming): from waypoint i to
+    // A long segment that turns as it goes is walked partly sideways, and where the volume cannot
+    // turn near its ends (a doorway, a table) no facing walk replaces it whole: it is cut into
+    // pieces of at most `piece` metres at poses on it (already checked), so that the walk can
+    // turn part of the way along.
+    constexpr double piece = 0.5;
+    std::vector<Pose2>& points = m.pieces;
+    points.assign(1, route.front());
+    for (std::size_t k = 1; k < route.size(); ++k) {
+      const Pose2& a = route[k - 1];
+      const Pose2& b = route[k];
+      const double d = std::hypot(b.x - a.x, b.y - a.y);
+      const double planned = steps(a, b);
+      const int cuts = planned > d / p.forward_step + 2 ? static_cast<int>(std::ceil(d / piece)) : 1;
+      for (int c = 1; c < cuts; ++c) {
+        Pose2 q;
+        m.space.interpolate(a, b, static_cast<double>(c) / cuts, q);
+        points.push_back(q);
+      }
+      points.push_back(b);
+    }
+    // Shortest walk in steps over those waypoints (dynamic programming): from waypoint i to
     // waypoint j either as planned (j = i + 1) or facing along the straight line i -> j, for j up
     // to i + max_skip (a run of short sidesteps along a table becomes one walk).
-    constexpr std::size_t max_skip = 4;
+    constexpr std::size_t max_skip = 6;
+    const std::vector<Pose2> original = route;
+    const double before = route_steps(original);
+    route = points;
     const std::size_t n = route.size();
     std::vector<double> cost(n, std::numeric_limits<double>::infinity());
     std::vector<std::size_t> from(n, 0);
     std::vector<std::array<Pose2, 4>> via(n);  // per waypoint j: the facing walk that reaches it, if taken
     std::vector<char> facing(n, 0);
     cost[0] = 0;
-    double before = 0;
     for (std::size_t j = 1; j < n; ++j) {
       const double planned = steps(route[j - 1], route[j]);
-      before += planned;
       cost[j] = cost[j - 1] + planned;
       from[j] = j - 1;
       for (std::size_t i = j - 1; i + max_skip >= j; --i) {
@@ -344,7 +365,10 @@ class RoutePlanner {
     }
     double after = 0;
     for (std::size_t k = 1; k < out.size(); ++k) after += steps(out[k - 1], out[k]);
-    if (!(after < before) || !check_route(out)) return 0;
+    if (!(after < before) || !check_route(out)) {
+      route = original;
+      return 0;
+    }
     route.assign(out.begin(), out.end());
     return before - after;
   }
