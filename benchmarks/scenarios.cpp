@@ -46,12 +46,23 @@ humanoid::RouteStrategy strategy_of(const std::string& s) {
   std::exit(2);
 }
 
+/// A search control, optionally with its heuristic after a slash: ehc, gbfs, gbfs/ff (h_FF alone),
+/// gbfs/ff+rb (h_FF and the red-black value taking turns), gbfs/rb.
 humanoid::PlannerOptions options_of(const std::string& search) {
   humanoid::PlannerOptions o;
-  if (search == "gbfs") o.hbf.search = task::SearchControl::DeferredBestFirst;
-  else if (search == "ehc") o.hbf.search = task::SearchControl::EnforcedHillClimbing;
-  else {
-    std::fprintf(stderr, "bench_scenarios: unknown search \"%s\" (ehc, gbfs)\n", search.c_str());
+  const std::size_t slash = search.find('/');
+  const std::string control = search.substr(0, slash);
+  const std::string h = slash == std::string::npos ? "" : search.substr(slash + 1);
+  bool ok = true;
+  if (control == "gbfs") o.hbf.search = task::SearchControl::DeferredBestFirst;
+  else if (control == "ehc") o.hbf.search = task::SearchControl::EnforcedHillClimbing;
+  else ok = false;
+  if (h == "ff") o.hbf.heuristic = task::HeuristicKind::FF, o.hbf.alternate_heuristic.reset();
+  else if (h == "rb") o.hbf.heuristic = task::HeuristicKind::RedBlack, o.hbf.alternate_heuristic.reset();
+  else if (h == "ff+rb") o.hbf.heuristic = task::HeuristicKind::FF, o.hbf.alternate_heuristic = task::HeuristicKind::RedBlack;
+  else if (!h.empty()) ok = false;
+  if (!ok) {
+    std::fprintf(stderr, "bench_scenarios: unknown search \"%s\" (ehc or gbfs, optionally /ff, /rb or /ff+rb)\n", search.c_str());
     std::exit(2);
   }
   return o;
@@ -146,8 +157,11 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
           cell.first_execution_s.push_back(out.improvements.front().execution_time_s);
         }
       }
+      std::string search_key = search;  // key=value names: letters, digits and underscores
+      for (char& ch : search_key)
+        if (ch == '/' || ch == '+') ch = '_';
       const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy +
-                              (search == "ehc" ? "" : "_" + search);
+                              (search == "ehc" ? "" : "_" + search_key);
       bench::figure((key + "_success").c_str(), 100.0 * cell.solved / cell.trials);
       bench::figure((key + "_median_s").c_str(), bench::median(cell.seconds));
       bench::figure((key + "_mad_s").c_str(), bench::mad(cell.seconds));
@@ -229,7 +243,7 @@ int main(int argc, char** argv) {
               "along it, turning on the spot; a passage the walking box fits facing neither way is walked at the heading that\n"
               "fits and costs the fewest steps); route/lower: the largest route over the shortest path of the walking volume's\n"
               "inscribed disc between its ends (benchmarks/support/plan_quality.hpp)\n");
-  std::printf("%-8s %-8s %-9s %-6s %8s %18s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search", "success",
+  std::printf("%-8s %-8s %-9s %-10s %8s %18s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search", "success",
               "time median (MAD)", "plan length", "paper", "footsteps ms", "footsteps", "per m", "execution", "overhead");
   std::printf(" %13s %13s", "steps/bound", "route/lower");
   if (set.optimize > 0) std::printf(" %16s %14s", "first plan after", "its execution");
@@ -245,7 +259,7 @@ int main(int argc, char** argv) {
       std::snprintf(exec, sizeof exec, "%.0f s", bench::median(c.execution_s));
       if (!c.overhead.empty()) std::snprintf(over, sizeof over, "%.1f", bench::median(c.overhead));
     }
-    std::printf("%-8s %-8s %-9s %-6s %7.0f%% %18s %12s %6s %14s %10s %8s %11s %9s", c.robot.c_str(), c.scenario.c_str(),
+    std::printf("%-8s %-8s %-9s %-10s %7.0f%% %18s %12s %6s %14s %10s %8s %11s %9s", c.robot.c_str(), c.scenario.c_str(),
                 c.strategy.c_str(), c.search.c_str(), 100.0 * c.solved / c.trials, time, length,
                 paper_length(c.robot, c.scenario), steps, nsteps, per_m, exec, over);
     if (c.solved > 0)

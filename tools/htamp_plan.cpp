@@ -1,4 +1,4 @@
-// htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max] [--seed N]
+// htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max] [--seed N]
 //                          [--time-limit S] [--optimize S] [--elimination-draws D]
 //                          [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
@@ -39,6 +39,7 @@ struct Args {
   htamp::humanoid::RouteStrategy strategy = htamp::humanoid::RouteStrategy::Star;
   htamp::task::SearchControl search = htamp::humanoid::PlannerOptions{}.hbf.search;
   htamp::task::HeuristicKind heuristic = htamp::humanoid::PlannerOptions{}.hbf.heuristic;
+  std::optional<htamp::task::HeuristicKind> alternate = htamp::humanoid::PlannerOptions{}.hbf.alternate_heuristic;
   std::uint64_t seed = 1;
   double time_limit = 60;
   double optimize = 0;
@@ -48,7 +49,7 @@ struct Args {
 
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr,
-               "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max]\n"
+               "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
                "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
                "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
@@ -77,11 +78,13 @@ Args parse(int argc, char** argv) {
       else usage_error("--search must be ehc (enforced hill climbing) or gbfs (deferred greedy best-first), not \"" + s + "\"");
     } else if (arg == "--heuristic") {
       const std::string s = value();
+      a.alternate.reset();
       if (s == "rb") a.heuristic = htamp::task::HeuristicKind::RedBlack;
       else if (s == "ff") a.heuristic = htamp::task::HeuristicKind::FF;
+      else if (s == "ff+rb") a.heuristic = htamp::task::HeuristicKind::FF, a.alternate = htamp::task::HeuristicKind::RedBlack;
       else if (s == "add") a.heuristic = htamp::task::HeuristicKind::Add;
       else if (s == "max") a.heuristic = htamp::task::HeuristicKind::Max;
-      else usage_error("--heuristic must be rb (red-black), ff, add or max, not \"" + s + "\"");
+      else usage_error("--heuristic must be ff, rb (red-black), ff+rb (both, taking turns), add or max, not \"" + s + "\"");
     } else if (arg == "--seed") {
       const std::string s = value();
       const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), a.seed);
@@ -116,7 +119,7 @@ Args parse(int argc, char** argv) {
     } else if (arg == "--quiet") {
       a.quiet = true;
     } else if (arg == "--help" || arg == "-h") {
-      std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|add|max]\n"
+      std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
                   "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
                   "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
@@ -197,6 +200,7 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   options.elimination_draws = args.elimination_draws;
   options.hbf.search = args.search;
   options.hbf.heuristic = args.heuristic;
+  options.hbf.alternate_heuristic = args.alternate;
   const bool tty = !args.quiet && isatty(fileno(stderr));
   const auto t0 = htamp::Clock::now();
   if (tty) {

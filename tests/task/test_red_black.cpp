@@ -107,3 +107,21 @@ TEST_CASE("Red-black: h_FF misleads enforced hill climbing on the detour world, 
   CHECK(gbfs_ff.plan.size() == detour_plan.size());
   CHECK(gbfs_rb.plan.size() == detour_plan.size());
 }
+
+TEST_CASE("Red-black beside h_FF: the deferred search with both heuristics taking turns finds the detour",
+          "[task][heuristic][redblack][hbf][open-lists]") {
+  const W w;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    HbfParams params;
+    params.search = SearchControl::DeferredBestFirst;
+    params.heuristic = HeuristicKind::FF;
+    params.alternate_heuristic = HeuristicKind::RedBlack;
+    htamp::Rng rng(seed);
+    const auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
+    REQUIRE(r.solved());
+    const auto replay = replay_plan(w, r.plan);
+    CHECK(replay.valid);
+    CHECK(replay.reaches_goal);
+    CHECK(r.plan.size() == detour_plan.size());
+  }
+}

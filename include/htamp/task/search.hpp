@@ -56,6 +56,11 @@ struct HbfParams {
   std::size_t preferred_boost = 1000;
   /// Deferred search: a third open list, type-based exploration over (h, depth) buckets.
   bool type_based_exploration = true;
+  /// Deferred search: a second heuristic, with its own list of all successors and of the preferred
+  /// ones (boosted when it improves), taking turns with those of `heuristic` (multi-heuristic
+  /// alternation, Roeger and Helmert, ICAPS 2010). E.g. RedBlack beside FF: the relaxed plan is
+  /// computed once and repaired for the black variables, so the second value costs little.
+  std::optional<HeuristicKind> alternate_heuristic;
   /// Deferred search: a re-queued state's key is its h plus this times its expansion count.
   double reexpansion_penalty = 1.0;
   /// The plan found loses its loops (`loop_free`): steps that bring the state back to one it had.
@@ -169,6 +174,7 @@ class HbfSearch {
   };
   struct Evaluation {
     double h = infinity;
+    double h2 = infinity;  // HbfParams::alternate_heuristic's value
     bool can_produce = false;
     std::vector<Successor> successors;
   };
@@ -286,7 +292,8 @@ class HbfSearch {
   Evaluation evaluate(const State& s, std::size_t previous_expansions) {
     ++stats_.evaluations;
     RelaxedResult r = grow_backward_graph(s, previous_expansions);
-    if (params_.heuristic == HeuristicKind::RedBlack && r.goal_reachable) {
+    if ((params_.heuristic == HeuristicKind::RedBlack || params_.alternate_heuristic == HeuristicKind::RedBlack) &&
+        r.goal_reachable) {
       const auto t0 = Clock::now();
       r.h_rb = red_black_value(graph_, problem_, s, r);
       stats_.heuristic_seconds += seconds_since(t0);
@@ -295,6 +302,7 @@ class HbfSearch {
     sampled_in_.resize(graph_.actions().size(), this_evaluation);  // the actions just sampled
     Evaluation ev;
     ev.h = r.goal_reachable ? r.value(params_.heuristic) : infinity;
+    if (params_.alternate_heuristic) ev.h2 = r.goal_reachable ? r.value(*params_.alternate_heuristic) : infinity;
     ev.can_produce = graph_.can_produce(s);
     const auto& actions = graph_.actions();
     auto oracle = problem_.oracle();
@@ -387,27 +395,36 @@ class HbfSearch {
   //    turns whenever h improves;
   //  - type-based exploration (Xie, Mueller, Holte, AAAI 2014): a random entry of a random bucket
   //    of successors of equal (h, depth), which goes on down a plateau that the other two leave for
-  //    the endless supply of new sampled states at its top.
+  //    the endless supply of new sampled states at its top;
+  //  - with HbfParams::alternate_heuristic, every successor and the preferred ones by that value
+  //    (`h2`), the latter boosted when h2 improves.
   HbfResult<Value> deferred_best_first() {
     struct Entry {
       double key;
       int tier;
       std::uint64_t seq;
       std::uint32_t node;
+      double k1, k2;  // the keys by h and by h2: `key` is the one of the list it is in
       bool operator>(const Entry& o) const { return std::tie(key, tier, seq) > std::tie(o.key, o.tier, o.seq); }
     };
     using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
-    Queue open, preferred;
+    Queue open, preferred, open2, preferred2;
+    const bool alternate = params_.alternate_heuristic.has_value();
     std::map<std::pair<double, std::uint32_t>, std::vector<Entry>> types;  // (h, depth) -> entries
     std::vector<char> taken;  // per entry (its seq): popped from one of the lists
     std::vector<std::uint32_t> depth(nodes_.size(), 0);
     std::unordered_map<State, std::uint32_t, StateHash> visited;  // lookups only
-    auto push = [&](double key, int tier, std::uint32_t node, bool is_preferred, bool typed) {
-      const Entry e{key, tier, taken.size(), node};
+    auto push = [&](double key, double key2, int tier, std::uint32_t node, bool is_preferred, bool typed) {
+      const Entry e{key, tier, taken.size(), node, key, key2};
       taken.push_back(0);
       open.push(e);
       if (is_preferred && params_.preferred_list) preferred.push(e);
       if (typed && params_.type_based_exploration) types[{e.key, depth[e.node]}].push_back(e);
+      if (alternate) {
+        const Entry e2{key2, tier, e.seq, node, key, key2};
+        open2.push(e2);
+        if (is_preferred && params_.preferred_list) preferred2.push(e2);
+      }
     };
     auto pop_queue = [&](Queue& q) -> std::optional<Entry> {
       while (!q.empty()) {
@@ -431,16 +448,20 @@ class HbfSearch {
       return std::nullopt;
     };
     // Fast Downward's alternation: of the lists with entries, the one with the fewest turns so far.
-    long turns[3] = {0, 0, 0};
+    long turns[5] = {0, 0, 0, 0, 0};
     auto pop = [&]() -> std::optional<Entry> {
-      bool has[3] = {!open.empty(), !preferred.empty(), !types.empty()};
+      bool has[5] = {!open.empty(), !preferred.empty(), !types.empty(), !open2.empty(), !preferred2.empty()};
       while (true) {
         int k = -1;
-        for (int i = 0; i < 3; ++i)
+        for (int i = 0; i < 5; ++i)
           if (has[i] && (k < 0 || turns[i] < turns[k])) k = i;
         if (k < 0) return std::nullopt;
         ++turns[k];
-        std::optional<Entry> e = k == 0 ? pop_queue(open) : k == 1 ? pop_queue(preferred) : pop_type();
+        std::optional<Entry> e = k == 0   ? pop_queue(open)
+                                 : k == 1 ? pop_queue(preferred)
+                                 : k == 2 ? pop_type()
+                                 : k == 3 ? pop_queue(open2)
+                                          : pop_queue(preferred2);
         if (e) {
           taken[e->seq] = 1;
           return e;
@@ -448,9 +469,9 @@ class HbfSearch {
         has[k] = false;
       }
     };
-    double best_h = infinity;
+    double best_h = infinity, best_h2 = infinity;
     visited.emplace(nodes_[0].state, 0);
-    push(0.0, 0, 0, false, false);
+    push(0.0, 0.0, 0, 0, false, false);
     while (true) {
       if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
       const std::optional<Entry> popped = pop();
@@ -467,13 +488,19 @@ class HbfSearch {
         if (best_h < infinity) turns[1] -= static_cast<long>(params_.preferred_boost);
         best_h = ev.h;
       }
+      if (alternate && ev.h2 < best_h2) {
+        if (best_h2 < infinity) turns[4] -= static_cast<long>(params_.preferred_boost);
+        best_h2 = ev.h2;
+      }
       // The budget ran out before the goal became relaxed-reachable: not a dead end, an unfinished
       // evaluation. It keeps the key it had, behind its peers, to be evaluated again later, and
       // so do its successors: a state-conditioned sampler may only produce from them (a walk
       // holding a block starts where it was picked), and the goal may be relaxed-reachable from
       // them when it is not from here. Queued at h = infinity they would never be reached.
       const bool unfinished = ev.h == infinity && ev.can_produce;
-      const double key = unfinished ? e.key + params_.reexpansion_penalty * static_cast<double>(k) : ev.h;
+      const double penalty = params_.reexpansion_penalty * static_cast<double>(k);
+      const double key = unfinished ? e.k1 + penalty : ev.h;
+      const double key2 = unfinished ? e.k2 + penalty : ev.h2;
       for (Successor& succ : ev.successors) {
         if (visited.count(succ.state)) {
           ++stats_.duplicate_states;
@@ -486,12 +513,12 @@ class HbfSearch {
         depth.push_back(depth[e.node] + 1);
         visited.emplace(nodes_[child].state, child);
         if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
-        push(key, tier, child, tier <= 1, true);
+        push(key, key2, tier, child, tier <= 1, true);
       }
       if (unfinished)
-        push(key, 3, e.node, false, false);
+        push(key, key2, 3, e.node, false, false);
       else if (ev.can_produce)
-        push(ev.h + params_.reexpansion_penalty * static_cast<double>(k), 3, e.node, false, false);
+        push(ev.h + penalty, ev.h2 + penalty, 3, e.node, false, false);
       report_progress(open.size());
     }
     return finish(Status::NoSolution, no_id);
