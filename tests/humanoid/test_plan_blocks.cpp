@@ -136,6 +136,10 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
   humanoid::PlannerOptions options;
   options.seed = 3;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  // The search's shortcuts of before 2026-12-23 (100 a route, 40 a standing trajectory), whose
+  // seed 3 makes the loop; with today's 25 and 15 no seed of blocks 1-40, swap or puzzle 1-10 does.
+  options.geometry.route_shortcuts = 100;
+  options.geometry.standing.shortcut_attempts = 40;
   const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
   INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);
   REQUIRE(out.solved());
@@ -200,7 +204,7 @@ TEST_CASE("blocks: deferred greedy best-first search solves it too", "[humanoid]
   CHECK(report.valid());
 }
 
-// Seed 6's search moves red blocks that no hand needed out of the way. Action elimination
+// Seed 3's search moves red blocks that no hand needed out of the way. Action elimination
 // (humanoid/shorten.hpp, drop_needless_actions) drops such a move, joins the walks around it and
 // replays the rest with every condition tested again, drawing a motion again where one now meets
 // the block that stayed. One red block of blue_1's cross must move; the plan returned moves that
@@ -214,7 +218,7 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
     return n;
   };
   humanoid::PlannerOptions options;
-  options.seed = 6;
+  options.seed = 3;  // seed 6 with the search's shortcuts of before 2026-12-23 (100 and 40)
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   options.elimination_draws = -1;
   const humanoid::PlanOutcome searched = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);

@@ -101,6 +101,8 @@ class HumanoidGeometry {
     rp.backward_step = footsteps_.max_backward;
     rp.lateral_step = footsteps_.max_lateral;
     rp.turn_step = footsteps_.max_turn;
+    rp.shortcut_attempts = params_.route_shortcuts;
+    rp.shorten_attempts = 4 * params_.route_shortcuts > 200 ? 4 * params_.route_shortcuts : 200;
     free_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room, rp);
     field_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.with_fields, volume_, room, rp);
     holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room, rp);
@@ -530,6 +532,7 @@ class HumanoidGeometry {
         const walking::RouteResult r =
             planner.plan(route.front(), route.back(), StopCondition::after_iterations(params_.route_iterations), rng, alt);
         if (!r.solved()) continue;
+        planner.shorten(alt, rng);  // planned with the search's shortcuts: shortened in full
         planner.walk_forward(alt);
         if (const double c = planner.route_steps(alt); c < best) best = c, route = alt;
       }

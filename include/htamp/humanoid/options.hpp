@@ -33,6 +33,11 @@ struct GeometryParams {
   /// route); a way around enabled fields gets a tenth, a deferred route of the final plan four
   /// times as many. Iterations, not seconds: the same seed gives the same plan on any machine.
   std::size_t route_iterations = 4000;
+  /// Random shortcuts of a search route (RouteParams::shortcut_attempts). 25, not 100: a route
+  /// of the search decides which fields it crosses and what the walk costs, and the final plan's
+  /// walks are shortened again in full (RouteParams::shorten_attempts, reroute). With 25 routes
+  /// and 15 standing shortcuts the DRC-HUBO plans 20 to 35 % faster (docs/humanoid.md).
+  std::size_t route_shortcuts = 25;
   /// Seeds tried per grasp target (nearest first). 5, not 10: a target the five nearest seeds
   /// miss is rarely reached by the next five, and a new target is cheaper (bench: blocks, swap
   /// and puzzle at 10 seeds each, docs/humanoid.md).
@@ -47,6 +52,7 @@ struct GeometryParams {
     p.max_joint_step = 0.09;
     p.max_pelvis_step = 0.018;
     p.max_pelvis_turn = 0.018;
+    p.shortcut_attempts = 15;  // not 40: a fifth of the planning time went to standing shortcuts
     return p;
   }();
   double placement_margin = 0.01;          ///< placed footprints keep this inside the table top

@@ -49,6 +49,7 @@ struct RouteParams {
   double yaw_weight = 0.5;    ///< m/rad
   double range = 0.0;         ///< RRT-connect step; 0: 0.2 * the space's maximum extent
   std::size_t shortcut_attempts = 100;  ///< random shortcuts after waypoint reduction; 0: none
+  std::size_t shorten_attempts = 100;   ///< the same, in shorten() (a route walked as it is)
   /// Grow the checked volume by the motion bound delta (header comment); false: check the nominal
   /// volume at the sampled poses only.
   bool cover_edges = true;
@@ -483,7 +484,8 @@ class RoutePlanner {
   }
 
   // Reduction, shortcuts, reduction, then the re-check of the final route. `straight_first`: the
-  // straight motion between the ends is tried before the reduction (shorten()).
+  // straight motion between the ends is tried before the reduction, and shorten_attempts
+  // shortcuts are made (shorten()).
   void finish(RouteResult& st, Rng& rng, const StopCondition& stop, bool straight_first = false) {
     Impl& m = *impl_;
     if (straight_first && m.path.size() > 2 && m.validator.check_motion(m.path.front(), m.path.back())) {
@@ -496,7 +498,8 @@ class RoutePlanner {
     // planner's own scratch (m.cum) keeps them allocation-free once it has its capacity.
     StopCondition cancel_only;
     if (stop.cancel_flag()) cancel_only.set_cancel_flag(stop.cancel_flag());
-    st.shortcuts = plan::shortcut_path(m.space, m.validator, m.path, rng, params_.shortcut_attempts, cancel_only, m.cum);
+    const std::size_t attempts = straight_first ? params_.shorten_attempts : params_.shortcut_attempts;
+    st.shortcuts = plan::shortcut_path(m.space, m.validator, m.path, rng, attempts, cancel_only, m.cum);
     st.removed_vertices += plan::reduce_vertices(m.space, m.validator, m.path);
     if (!plan::check_path(m.space, m.validator, m.path)) st.status = Status::RecheckFailed;
     st.length = plan::path_length(m.space, m.path);
