@@ -35,8 +35,8 @@ struct GeometryParams {
   std::size_t route_iterations = 4000;
   /// Random shortcuts of a search route (RouteParams::shortcut_attempts). 25, not 100: a route
   /// of the search decides which fields it crosses and what the walk costs, and the final plan's
-  /// walks are shortened again in full (RouteParams::shorten_attempts, reroute). With 25 routes
-  /// and 15 standing shortcuts the DRC-HUBO plans 20 to 35 % faster (docs/humanoid.md).
+  /// walks are shortened again in full (RouteParams::shorten_attempts, reroute). With 25 here
+  /// and 15 standing shortcuts the bundled robots plan up to 43 % faster (docs/humanoid.md).
   std::size_t route_shortcuts = 25;
   /// Seeds tried per grasp target (nearest first). 5, not 10: a target the five nearest seeds
   /// miss is rarely reached by the next five, and a new target is cheaper (bench: blocks, swap
