@@ -4,7 +4,7 @@
 // median footstep time. Every solved plan is re-checked by the independent validator; an invalid
 // one aborts the run (a wrong plan is a defect, not a data point).
 //   bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b,..]
-//                   [--strategies a,b,..] [--searches ehc,gbfs] [--optimize S] [--elimination-draws D]
+//                   [--strategies a,b,..] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D]
 // Both search controls by default (enforced hill climbing, the planner's default, and the paper's
 // deferred GBFS). A failed run counts in the time median at the time limit, as the paper counts it.
 // Figures: scenario_<name>_<strategy>_{success,median_s,mad_s,plan_length,footsteps_ms} for the
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
       set.elimination_draws = static_cast<int>(d);
     }
     else {
-      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs] [--optimize S] [--elimination-draws D]\n");
+      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D]\n");
       return 2;
     }
   }
