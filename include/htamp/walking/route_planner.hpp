@@ -302,22 +302,20 @@ class RoutePlanner {
     // waypoint j either as planned (j = i + 1) or facing along the straight line i -> j, for j up
     // to i + max_skip (a run of short sidesteps along a table becomes one walk).
     constexpr std::size_t max_skip = 6;
-    const std::vector<Pose2> original = route;
-    const double before = route_steps(original);
-    route = points;
-    const std::size_t n = route.size();
+    const double before = route_steps(route);
+    const std::size_t n = points.size();
     std::vector<double> cost(n, std::numeric_limits<double>::infinity());
     std::vector<std::size_t> from(n, 0);
     std::vector<std::array<Pose2, 4>> via(n);  // per waypoint j: the facing walk that reaches it, if taken
     std::vector<char> facing(n, 0);
     cost[0] = 0;
     for (std::size_t j = 1; j < n; ++j) {
-      const double planned = steps(route[j - 1], route[j]);
+      const double planned = steps(points[j - 1], points[j]);
       cost[j] = cost[j - 1] + planned;
       from[j] = j - 1;
       for (std::size_t i = j - 1; i + max_skip >= j; --i) {
         std::array<Pose2, 4> w{};
-        const double c = facing_walk(route[i], route[j], j > i + 1, cost[j] - cost[i], w);
+        const double c = facing_walk(points[i], points[j], j > i + 1, cost[j] - cost[i], w);
         if (cost[i] + c < cost[j]) {
           cost[j] = cost[i] + c;
           from[j] = i;
@@ -337,7 +335,7 @@ class RoutePlanner {
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       if (facing[*it])
         for (const Pose2& q : via[*it]) push(q);
-      push(route[*it]);
+      push(points[*it]);
     }
     // Consecutive poses on one spot (a turn back and the next walk's turn): one turn, where it is
     // no more steps and the volume can make it.
@@ -366,10 +364,7 @@ class RoutePlanner {
     }
     double after = 0;
     for (std::size_t k = 1; k < out.size(); ++k) after += steps(out[k - 1], out[k]);
-    if (!(after < before) || !check_route(out)) {
-      route = original;
-      return 0;
-    }
+    if (!(after < before) || !check_route(out)) return 0;
     route.assign(out.begin(), out.end());
     return before - after;
   }
