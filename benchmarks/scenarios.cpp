@@ -5,6 +5,7 @@
 // one aborts the run (a wrong plan is a defect, not a data point).
 //   bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b,..]
 //                   [--strategies a,b,..] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D]
+//                   [--lazy-standing on|off]
 // Both search controls by default (enforced hill climbing, the planner's default, and the paper's
 // deferred GBFS). A failed run counts in the time median at the time limit, as the paper counts it.
 // Figures: scenario_<name>_<strategy>_{success,median_s,mad_s,plan_length,footsteps_ms} for the
@@ -97,6 +98,7 @@ struct Settings {
   std::vector<std::string> searches{"ehc", "gbfs"};
   double optimize = 0;
   int elimination_draws = humanoid::PlannerOptions{}.elimination_draws;
+  bool lazy_standing = humanoid::GeometryParams{}.lazy_standing;
 };
 
 /// Runs every cell of `robot`; false when a plan is invalid (the run stops).
@@ -122,6 +124,7 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         o.time_limit = set.time_limit;
         o.optimize = set.optimize;
         o.elimination_draws = set.elimination_draws;
+        o.geometry.lazy_standing = set.lazy_standing;
         const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, sc, o);
         ++cell.trials;
         std::fprintf(stderr, "  %s %s %s %s seed %d: %s, %.2f s\n", rname.c_str(), name.c_str(), strategy.c_str(),
@@ -211,8 +214,10 @@ int main(int argc, char** argv) {
       }
       set.elimination_draws = static_cast<int>(d);
     }
+    else if (a == "--lazy-standing" && has_value && (std::strcmp(argv[i + 1], "on") == 0 || std::strcmp(argv[i + 1], "off") == 0))
+      set.lazy_standing = std::strcmp(argv[++i], "on") == 0;
     else {
-      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D]\n");
+      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D] [--lazy-standing on|off]\n");
       return 2;
     }
   }

@@ -1,5 +1,5 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max] [--seed N]
-//                          [--time-limit S] [--optimize S] [--elimination-draws D]
+//                          [--time-limit S] [--optimize S] [--elimination-draws D] [--lazy-standing on|off]
 //                          [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
 // Plans a scenario of the htamp-scenario/1 format with the robot its robot.model names (a bundled
@@ -9,6 +9,8 @@
 // --save-seeds writes the seeds in use. --optimize S keeps searching for up to S seconds after the
 // first plan for plans that take less time to carry out, and prints each one it finds.
 // --elimination-draws D: how often action elimination draws a motion again (PlannerOptions, -1: off).
+// --lazy-standing off: plan every sampled manipulation's standing trajectory in full at once
+// (GeometryParams::lazy_standing; on by default: blocked straight paths wait for the search).
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
 
 #include <charconv>
@@ -44,6 +46,7 @@ struct Args {
   double time_limit = 60;
   double optimize = 0;
   int elimination_draws = htamp::humanoid::PlannerOptions{}.elimination_draws;
+  bool lazy_standing = htamp::humanoid::GeometryParams{}.lazy_standing;
   bool quiet = false;
 };
 
@@ -51,6 +54,7 @@ struct Args {
   std::fprintf(stderr,
                "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
                "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
+               "                  [--lazy-standing on|off]\n"
                "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
                what.c_str());
@@ -106,6 +110,10 @@ Args parse(int argc, char** argv) {
       const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), a.elimination_draws);
       if (ec != std::errc() || p != s.data() + s.size() || a.elimination_draws < -1 || a.elimination_draws > 1000)
         usage_error("--elimination-draws must be a whole number in [-1, 1000], not \"" + s + "\"");
+    } else if (arg == "--lazy-standing") {
+      const std::string s = value();
+      if (s != "on" && s != "off") usage_error("--lazy-standing must be on or off, not \"" + s + "\"");
+      a.lazy_standing = s == "on";
     } else if (arg == "--out") {
       a.out = value();
     } else if (arg == "--seeds") {
@@ -121,6 +129,7 @@ Args parse(int argc, char** argv) {
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
                   "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
+                  "                  [--lazy-standing on|off]\n"
                   "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
       std::exit(0);
@@ -198,6 +207,7 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   options.time_limit = args.time_limit;
   options.optimize = args.optimize;
   options.elimination_draws = args.elimination_draws;
+  options.geometry.lazy_standing = args.lazy_standing;
   options.hbf.search = args.search;
   options.hbf.heuristic = args.heuristic;
   options.hbf.alternate_heuristic = args.alternate;
@@ -237,6 +247,10 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
               static_cast<unsigned long long>(c.ik_calls), static_cast<unsigned long long>(c.ik_failures),
               static_cast<unsigned long long>(c.approach_failures), static_cast<unsigned long long>(c.standing_failures),
               static_cast<unsigned long long>(c.route_calls), static_cast<unsigned long long>(c.route_failures));
+  if (c.standing_deferred > 0)
+    std::printf("  standing trajectories deferred %llu, refined %llu, of those failed %llu; search states dropped %zu\n",
+                static_cast<unsigned long long>(c.standing_deferred), static_cast<unsigned long long>(c.standing_refined),
+                static_cast<unsigned long long>(c.refine_failures), outcome.search.refined_states_dropped);
   if (args.optimize > 0)
     for (std::size_t k = 0; k < outcome.improvements.size(); ++k) {
       const auto& im = outcome.improvements[k];

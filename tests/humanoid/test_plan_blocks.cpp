@@ -31,12 +31,15 @@ TEST_CASE("blocks: plan with a fixed seed, and the validator accepts the plan", 
   // A bound, not a figure: the search ends when it is solved (about 2 s in Release); sanitizer
   // builds run 10 to 20 times slower and must not fail on the clock.
   options.time_limit = 400.0;
+  options.elimination_draws = -1;
   const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
   INFO("reason: " << out.plan.reason);
   REQUIRE(out.solved());
   CHECK(out.plan.stats.plan_length == out.plan.actions.size());
-  // blue_1 stands in a cross of red blocks that no hand gets past: some red block is picked and
-  // placed before blue_1 is picked.
+  // blue_1 stands in a cross of red blocks that the search's motions do not get past: some red
+  // block is picked and placed before blue_1 is picked. (Action elimination may later draw a
+  // motion around the blocks that stay, and drop the move: the red-block test below; it is off
+  // here so that the plan is the search's.)
   std::ptrdiff_t first_red_place = -1, blue_1_pick = -1;
   for (std::size_t i = 0; i < out.plan.actions.size(); ++i) {
     if (const auto* pl = std::get_if<io::PlaceAction>(&out.plan.actions[i]);
@@ -47,6 +50,11 @@ TEST_CASE("blocks: plan with a fixed seed, and the validator accepts the plan", 
   }
   CHECK(first_red_place >= 0);
   CHECK(blue_1_pick > first_red_place);
+  // Lazy standing (HBF's deferred evaluation): samples whose straight path is blocked wait for the
+  // search, and most are never planned (every plan step was: the planner checks it).
+  CHECK(out.counters.standing_deferred > 0);
+  CHECK(out.counters.standing_refined > 0);
+  CHECK(out.counters.standing_refined < out.counters.standing_deferred);
   // A pick sampled while one state was evaluated was proposed again from a later state (the
   // reuse that coupling the standing trajectories to Pick is for, paper section III).
   REQUIRE(out.search.by_template.size() > humanoid::pick_template);
@@ -136,10 +144,12 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
   humanoid::PlannerOptions options;
   options.seed = 3;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
-  // The search's shortcuts of before 2026-12-23 (100 a route, 40 a standing trajectory), whose
-  // seed 3 makes the loop; with today's 25 and 15 no seed of blocks 1-40, swap or puzzle 1-10 does.
+  // The search's sampling of before 2026-12-23 (100 shortcuts a route, 40 a standing trajectory,
+  // every standing trajectory planned at once), whose seed 3 makes the loop; with today's 25 and
+  // 15 no seed of blocks 1-40, swap or puzzle 1-10 did.
   options.geometry.route_shortcuts = 100;
   options.geometry.standing.shortcut_attempts = 40;
+  options.geometry.lazy_standing = false;
   const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
   INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);
   REQUIRE(out.solved());
@@ -207,8 +217,8 @@ TEST_CASE("blocks: deferred greedy best-first search solves it too", "[humanoid]
 // Seed 3's search moves red blocks that no hand needed out of the way. Action elimination
 // (humanoid/shorten.hpp, drop_needless_actions) drops such a move, joins the walks around it and
 // replays the rest with every condition tested again, drawing a motion again where one now meets
-// the block that stayed. One red block of blue_1's cross must move; the plan returned moves that
-// one only, and passes the validator.
+// the block that stayed (around the blocks that stay, so it may even get past blue_1's cross):
+// the plan returned moves fewer red blocks, and passes the validator.
 TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   const auto red_blocks_moved = [](const io::Plan& plan) {
@@ -230,7 +240,7 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
   INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);
   REQUIRE(out.solved());
   CHECK(out.needless_steps_dropped > 0);
-  CHECK(red_blocks_moved(out.plan) == 1);
+  CHECK(red_blocks_moved(out.plan) < red_blocks_moved(searched.plan));
   CHECK(out.plan.actions.size() < searched.plan.actions.size());
   const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, out.plan);
   for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());

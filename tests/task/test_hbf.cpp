@@ -246,3 +246,47 @@ TEST_CASE("A cost bound prunes: only plans cheaper than it are found", "[task][h
     CHECK(none.stats.pruned_by_cost > 0);
   }
 }
+
+namespace {
+
+// LineWorld with HBF's deferred evaluation (domain requirement 11): a place's geometry is
+// computed only when the search applies it, and a place at a pose in [refused_lo, refused_hi]
+// then turns out infeasible (as a standing trajectory that the RRT cannot find would).
+struct RefinedLineWorld : toy::LineWorld {
+  double refused_lo = 0, refused_hi = 0;
+  mutable std::size_t refined = 0, refused = 0;
+  bool refine(const ActionSpec<Value>& a, SampleContext&) const {
+    if (a.template_id != place) return true;
+    ++refined;
+    const double p = num(a.args[1]);
+    if (p < refused_lo || p > refused_hi) return true;
+    ++refused;
+    return false;
+  }
+};
+static_assert(refinable_domain<RefinedLineWorld>);
+static_assert(!refinable_domain<toy::LineWorld>);
+
+}  // namespace
+
+TEST_CASE("Refinement: actions that turn out infeasible when applied are dropped, and the search goes on",
+          "[task][hbf][refine]") {
+  for (const SearchControl control : {SearchControl::DeferredBestFirst, SearchControl::EnforcedHillClimbing}) {
+    for (const std::uint64_t seed : {1, 2, 3}) {
+      RefinedLineWorld w{toy::LineWorld::pick_place(2)};
+      // The region is [6, 12]: places in its first two thirds are refused once applied.
+      w.refused_lo = w.region_lo;
+      w.refused_hi = w.region_lo + 4.0;
+      const auto r = solve(w, control, seed);
+      INFO("control " << static_cast<int>(control) << " seed " << seed);
+      require_valid(w, r);
+      for (const auto& step : r.plan)
+        if (step.template_id == toy::LineWorld::place) CHECK(toy::LineWorld::num(step.args[1]) > w.refused_hi);
+      CHECK(w.refused > 0);
+      CHECK(r.stats.refinement_failures == w.refused);
+      CHECK(r.stats.refinements > 0);
+      // Deferred: the places never applied, nor in a relaxed plan, were never refined.
+      CHECK(w.refined < r.stats.by_template[toy::LineWorld::place].new_actions);
+    }
+  }
+}

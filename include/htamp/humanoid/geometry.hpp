@@ -327,7 +327,11 @@ class HumanoidGeometry {
     } added{world_.statics, {}};
     for (const auto& [object, at] : objects)
       added.ids.push_back(world_.statics.add_object("", collision::Box{sc_.objects[object].size}, rec_.poses[at].world_T_object));
-    return sample_manipulation(type, subject, grasp, pose, ctx);
+    // After the search: nothing refines, so the motion is planned in full.
+    lazy_allowed_ = false;
+    auto made = sample_manipulation(type, subject, grasp, pose, ctx);
+    lazy_allowed_ = true;
+    return made;
   }
 
   /// A Pick, Place or Press: the whole-body target configuration (Algorithm 2, then the feet
@@ -348,7 +352,9 @@ class HumanoidGeometry {
       // motion, reversed in time, is a pick (approach empty-handed, depart holding).
       for (std::size_t k = 0; k < rec_.manipulations.size(); ++k) {
         const Manipulation& other = rec_.manipulations[k];
-        if (other.type != Manipulation::Type::Place || other.pose != pose || other.grasp != grasp || other.twinned) continue;
+        if (other.type != Manipulation::Type::Place || other.pose != pose || other.grasp != grasp || other.twinned ||
+            other.pending || other.infeasible)
+          continue;
         rec_.manipulations[k].twinned = true;
         Manipulation twin = other;
         twin.type = Manipulation::Type::Pick;
@@ -430,10 +436,23 @@ class HumanoidGeometry {
       detach_held();
       return failed(counters_.standing_failures);
     }
-    // The standing trajectory walk-ready -> target, feet fixed, balanced, collision-checked.
+    // The standing trajectory walk-ready -> target, feet fixed, balanced, collision-checked; with
+    // lazy standing a blocked straight path leaves the constrained RRT-connect to refinement.
     const VectorX q_walk = robot_->walk_ready_at(base);
-    const walking::StandingResult trajectory = standing_->plan(q_walk, *q, ctx.budget, ctx.rng);
+    const bool lazy = params_.lazy_standing && lazy_allowed_;
+    const walking::StandingResult trajectory = standing_->plan(q_walk, *q, ctx.budget, ctx.rng, !lazy);
     detach_held();
+    if (lazy && trajectory.straight_blocked) {
+      m.stance = add_stance(base);
+      m.pending = true;
+      m.q_target = *q;
+      record_motion(m, with_frames(straight_interpolation(q_walk, *q)), grasp, holding_any);
+      m.reach_radius += params_.pending_reach_margin;
+      ++counters_.standing_deferred;
+      m.seconds = seconds_since(t0);
+      rec_.manipulations.push_back(std::move(m));
+      return rec_.manipulations.size() - 1;
+    }
     if (params_.trace) std::fprintf(stderr, "  standing: %s\n", trajectory.ok() ? "ok" : trajectory.failure.c_str());
     if (!trajectory.ok()) return failed(counters_.standing_failures);
     std::vector<Waypoint> waypoints = with_frames(trajectory.path);  // one FK pass for both uses
@@ -443,6 +462,51 @@ class HumanoidGeometry {
     m.seconds = seconds_since(t0);
     rec_.manipulations.push_back(std::move(m));
     return rec_.manipulations.size() - 1;
+  }
+
+  /// Lazy standing's refinement (HumanoidDomain::refine): plans the standing trajectory of pending
+  /// manipulation k now (the constrained RRT-connect, as sample_manipulation would have) and
+  /// checks it as sample_manipulation does. It replaces the stand-in only if it may touch no
+  /// object the stand-in may not and passes no force field the stand-in does not: the action's
+  /// conditions were made from those. False (the record marked infeasible) otherwise.
+  bool refine_manipulation(std::size_t k, task::SampleContext& ctx) {
+    Manipulation& m = rec_.manipulations[k];
+    if (!m.pending) return !m.infeasible;
+    const Clock::time_point t0 = Clock::now();
+    m.pending = false;
+    ++counters_.standing_refined;
+    const bool holding_any = m.holding_in || m.holding_out;
+    if (holding_any) attach_held(m.grasp);
+    const VectorX q_walk = robot_->walk_ready_at(rec_.stances[m.stance].base);
+    const walking::StandingResult trajectory = standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
+    detach_held();
+    Manipulation real = m;
+    real.trajectory.clear();
+    real.fields_hit.clear();
+    bool ok = trajectory.ok();
+    if (ok) {
+      std::vector<Waypoint> waypoints = with_frames(trajectory.path);
+      const bool pick_or_place = m.type == Manipulation::Type::Pick || m.type == Manipulation::Type::Place;
+      ok = !pick_or_place || clears_manipulated_object(waypoints, real);
+      if (ok) record_motion(real, std::move(waypoints), m.grasp, holding_any);
+      // The action requires clearance of the objects the stand-in may touch (HumanoidDomain::
+      // require_clear): the real motion may touch no other.
+      for (std::size_t i = 0; ok && i < object_count(); ++i)
+        ok = !humanoid::may_touch(sc_, real, i) || humanoid::may_touch(sc_, m, i);
+      ok = ok && std::includes(m.fields_hit.begin(), m.fields_hit.end(), real.fields_hit.begin(), real.fields_hit.end());
+    }
+    m.seconds += seconds_since(t0);
+    if (!ok) {
+      m.infeasible = true;
+      ++counters_.refine_failures;
+      return false;
+    }
+    m.trajectory = std::move(real.trajectory);
+    m.fields_hit = std::move(real.fields_hit);
+    m.reach_center = real.reach_center;
+    m.reach_radius = real.reach_radius;
+    m.q_target.resize(0);
+    return true;
   }
 
   /// A walking route between two stances (holding an object with `grasp` when `holding`).
@@ -688,6 +752,29 @@ class HumanoidGeometry {
   }
   bool arm_in_world_collision(const VectorX& q, bool holding) { return config_collides(q, holding); }
 
+  /// Lazy standing's stand-in for a pending motion: walk-ready -> target interpolated straight in
+  /// the configuration (pelvis orientation by slerp), unchecked, at the standing planner's joint
+  /// resolution or finer, at least 4 steps.
+  std::vector<VectorX> straight_interpolation(const VectorX& a, const VectorX& b) const {
+    const Index nb = kin::floating_base_nq;
+    const double joint = (b.tail(b.size() - nb) - a.tail(a.size() - nb)).cwiseAbs().maxCoeff();
+    const int n = std::max(4, static_cast<int>(std::ceil(joint / params_.standing.max_joint_step)));
+    const Quaternion qa = kin::base_quaternion(a).normalized(), qb = kin::base_quaternion(b).normalized();
+    std::vector<VectorX> out;
+    out.reserve(static_cast<std::size_t>(n) + 1);
+    for (int i = 0; i <= n; ++i) {
+      const double s = static_cast<double>(i) / n;
+      VectorX q = a + s * (b - a);
+      const Quaternion r = qa.slerp(s, qb);
+      q[3] = r.x();
+      q[4] = r.y();
+      q[5] = r.z();
+      q[6] = r.w();
+      out.push_back(std::move(q));
+    }
+    return out;
+  }
+
   /// The configurations of a trajectory with their frames (forward kinematics once per waypoint).
   std::vector<Waypoint> with_frames(const std::vector<VectorX>& trajectory) {
     std::vector<Waypoint> out;
@@ -882,7 +969,8 @@ class HumanoidGeometry {
   SamplerCounters counters_;
   std::vector<std::vector<int>> edges_;
   std::set<std::array<std::size_t, 3>> no_way_around_;  // (from, to, grasp): the fields cannot be avoided
-  bool fields_set_by_state_ = false;  ///< world_.with_fields holds one state's fields (deferred), not all of them
+  bool fields_set_by_state_ = false;
+  bool lazy_allowed_ = true;  ///< false while sample_manipulation_among plans after the search  ///< world_.with_fields holds one state's fields (deferred), not all of them
 };
 
 }  // namespace htamp::humanoid

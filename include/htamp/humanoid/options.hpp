@@ -72,6 +72,15 @@ struct GeometryParams {
   /// A pick's approach and a place's depart may bring the hand links into contact with the object
   /// only while the palm is within this of the grasp (m): the validator's contact reach less 1 cm.
   double contact_reach = 0.09;
+  /// HBF's deferred evaluation of standing trajectories (task/domain.hpp requirement 11): a
+  /// sampled manipulation whose straight path is blocked is recorded with the constrained
+  /// RRT-connect still to run, and it runs only when the search applies the action (most samples
+  /// never are). Until then the lazy tests see the straight interpolation, its reach sphere
+  /// grown by `pending_reach_margin` so that the action is conditioned on the objects a detour
+  /// may touch; a refined motion that may touch another object, or passes a force field the
+  /// stand-in does not, is dropped.
+  bool lazy_standing = true;
+  double pending_reach_margin = 0.25;  ///< [m]
   bool trace = false;                      ///< print each seed's stance, IK, approach and standing outcome to stderr
   /// Grasp seeds for Algorithm 2 in place of the robot's generated ones (io::load_seeds reads
   /// a file of them, io::check_seeds_against checks it fits the model). Null: the robot's.
@@ -83,6 +92,9 @@ struct SamplerCounters {
   std::uint64_t pick = 0, place = 0, press = 0, move = 0;
   std::uint64_t ik_calls = 0, ik_failures = 0, approach_failures = 0, standing_failures = 0;
   std::uint64_t route_calls = 0, route_failures = 0;
+  /// Lazy standing: manipulations recorded with their trajectory pending, refined by the
+  /// search, and of those the ones whose trajectory then failed.
+  std::uint64_t standing_deferred = 0, standing_refined = 0, refine_failures = 0;
   std::map<std::string, std::uint64_t> by_kind() const {
     return {{"pick", pick}, {"place", place}, {"press", press}, {"move", move}};
   }

@@ -52,7 +52,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   plan.walking_geometry = plan_walking_geometry(geo.walking_volume());
 
   HumanoidDomain<Geometry> domain(geo);
-  static_assert(task::domain<HumanoidDomain<Geometry>>);
+  static_assert(task::refinable_domain<HumanoidDomain<Geometry>>);
   task::HbfParams hp = options.hbf;
   hp.samples_per_evaluation = gp.samples_per_evaluation;
   hp.progress_every = options.progress ? options.progress_every : 0;
@@ -134,6 +134,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
         case pick_template:
         case place_template: {
           const Manipulation& m = rec.manipulations[a[4].id];
+          HTAMP_CHECK(!m.pending && !m.infeasible, "internal: a plan step's standing trajectory was not refined");
           const ObjectPose& pose = rec.poses[m.pose];
           std::vector<io::BodyConfiguration> in = body_configurations(robot.model, m.trajectory, false);
           std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
@@ -163,6 +164,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
         case press_down_template:
         case press_release_template: {
           const Manipulation& m = rec.manipulations[a[2].id];
+          HTAMP_CHECK(!m.pending && !m.infeasible, "internal: a plan step's standing trajectory was not refined");
           std::vector<io::BodyConfiguration> there_and_back = body_configurations(robot.model, m.trajectory, false);
           std::vector<io::BodyConfiguration> back = body_configurations(robot.model, m.trajectory, true);
           there_and_back.insert(there_and_back.end(), back.begin() + 1, back.end());

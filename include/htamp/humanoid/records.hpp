@@ -86,6 +86,13 @@ struct Manipulation {
   Vector3 reach_center = Vector3::Zero();  ///< centre and radius of a sphere holding every link
   double reach_radius = 0;
   double seconds = 0;  ///< wall time of the sampler call that made it (its IK and standing trajectory)
+  /// Lazy standing (GeometryParams::lazy_standing): the straight path was blocked and the
+  /// constrained RRT-connect waits for the search to apply the action
+  /// (HumanoidGeometry::refine_manipulation). Meanwhile `trajectory` is the unchecked straight
+  /// interpolation walk-ready -> `q_target`, standing in for the motion in the lazy tests.
+  bool pending = false;
+  bool infeasible = false;  ///< refined, and its standing trajectory failed
+  VectorX q_target;         ///< pending: the target configuration
 };
 
 /// A walking route between two stances (optionally holding an object with a grasp).

@@ -149,13 +149,17 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
     // A Pick picks the object from where it is now (it may not have been moved there).
     const auto& at = now[domain.o(m.subject)];
     const std::size_t pose = t == pick_template && at ? at->id : m.pose;
-    const auto fits = [&](std::size_t index) {
+    const auto redrawn_with = [&](std::size_t index) {
       const Manipulation& c = geo.records().manipulations[index];
       task::ActionSpec<Value> redrawn = step;
       redrawn.args[0] = Value::stance(c.stance);
       redrawn.args[2] = Value::grasp(c.grasp);
       redrawn.args[3] = Value::pose(c.pose);
       redrawn.args[4] = Value::manipulation(index);
+      return redrawn;
+    };
+    const auto fits = [&](std::size_t index) {
+      task::ActionSpec<Value> redrawn = redrawn_with(index);
       if (!applies_there(redrawn)) return false;
       step = std::move(redrawn);
       return true;
@@ -166,6 +170,16 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
       const Manipulation& c = records[index];
       if (c.type != m.type || c.subject != m.subject || c.pose != pose || geo.records().grasps[c.grasp].open) continue;
       if (t == place_template && now[D::g] && c.grasp != now[D::g]->id) continue;
+      if (c.infeasible) continue;
+      if (c.pending) {
+        // Lazy standing: a motion the search never applied. Its stand-in is tested first (it
+        // answers optimistically), then the motion is planned and tested again.
+        const task::ActionSpec<Value> redrawn = redrawn_with(index);
+        if (!applies_there(redrawn)) continue;
+        task::SampleContext ctx{rng, stop};
+        if (!geo.refine_manipulation(index, ctx)) continue;
+        problem.forget_tests_of(problem.instantiate(redrawn).args);
+      }
       if (fits(index)) return true;
     }
     // The objects that stay where they are, as (object, pose): new motions are drawn once for a

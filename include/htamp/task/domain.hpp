@@ -65,6 +65,14 @@ struct SampleContext {
 ///     heuristic (HeuristicKind::RedBlack) keeps single-valued: those whose one-value-at-a-time
 ///     nature the plan must work around (a hand holds one thing; a switch is up or down). Without
 ///     it, RedBlack is h_FF.
+/// 11. Optional (`refinable_domain`): `bool refine(const ActionSpec<Value>& a, SampleContext& ctx)
+///     const`, HBF's deferred evaluation of a sample's expensive part. A sampler may produce an
+///     action whose costly geometry is not computed yet (its tests answered from a stand-in that
+///     may be optimistic). Before the search evaluates a state reached through a or takes it as the
+///     goal, it calls refine(a) once: false means a is infeasible after all (the planner drops it
+///     from the graph for good); true means a is now fully computed, and its tests may answer
+///     differently (the planner forgets their cached answers and checks a again from the state it
+///     was applied in). An action with nothing deferred returns true.
 template <class D>
 concept domain =
     std::equality_comparable<typename D::Value> && std::copy_constructible<typename D::Value> &&
@@ -83,5 +91,11 @@ concept domain =
       { d.make_sampler(c, given) } -> std::same_as<typename D::Sampler>;
       { sampler.next(ctx) } -> std::same_as<SampleResult<typename D::Value>>;
     };
+
+/// A domain with requirement 11: some sampled actions are refined when the search applies them.
+template <class D>
+concept refinable_domain = domain<D> && requires(const D& d, const ActionSpec<typename D::Value>& a, SampleContext& ctx) {
+  { d.refine(a, ctx) } -> std::same_as<bool>;
+};
 
 }  // namespace htamp::task

@@ -131,6 +131,17 @@ class Problem {
     cache_.emplace(key, r);
     return r;
   }
+  /// Drops the cached answers of every test that has one of `args` among its arguments (a refined
+  /// action's tests, domain requirement 11), so they are evaluated again.
+  void forget_tests_of(const std::vector<ValueId>& args) {
+    std::vector<char> stale(tests_.size(), 0);
+    bool any = false;
+    for (const auto& [key, t] : test_index_)
+      for (std::size_t i = 1; i < key.size(); ++i)
+        if (std::find(args.begin(), args.end(), key[i]) != args.end()) stale[t] = 1, any = true;
+    if (!any) return;
+    std::erase_if(cache_, [&](const auto& entry) { return stale[static_cast<TestId>(entry.first >> 32)] != 0; });
+  }
   /// A test oracle over this problem's cache.
   auto oracle() {
     return [this](TestId t, ValueId v) { return test(t, v); };

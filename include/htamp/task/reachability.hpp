@@ -86,6 +86,14 @@ class ReachabilityGraph {
     const auto it = eq_index_.find(key(x, v));
     return it == eq_index_.end() ? no_id : it->second;
   }
+  /// Refinement (domain requirement 11): whether action a was refined, and whether it turned out
+  /// infeasible. A dead action is applicable in no state and reached in no relaxation.
+  bool refined(ActionId a) const { return a < refined_.size() && refined_[a] != 0; }
+  bool dead(ActionId a) const { return a < refined_.size() && refined_[a] == 2; }
+  void set_refined(ActionId a, bool feasible) {
+    if (refined_.size() <= a) refined_.resize(actions_.size(), 0);
+    refined_[a] = feasible ? 1 : 2;
+  }
   std::size_t sampler_count() const noexcept { return samplers_.size(); }
   const std::map<std::string, SamplerStats>& sampler_stats() const noexcept { return sampler_stats_; }
   const std::vector<TemplateStats>& template_stats() const noexcept { return template_stats_; }
@@ -218,6 +226,7 @@ class ReachabilityGraph {
   std::unordered_map<std::uint64_t, CondId> eq_index_;       // lookups only
   std::map<VarId, std::vector<CondId>> tests_on_var_;
   std::vector<ActionInstance> actions_;
+  std::vector<char> refined_;  // per action: 0 not refined, 1 refined, 2 dead (requirement 11)
   std::vector<std::vector<CondId>> action_cons_;
   std::map<std::pair<TemplateId, std::vector<ValueId>>, ActionId> action_index_;
   std::deque<SamplerRecord> samplers_;
@@ -302,7 +311,7 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
   std::vector<ActionId> changers;
   for (ActionId a = 0; a < actions.size(); ++a)
     for (const auto& e : actions[a].eff)
-      if (black[e.var]) {
+      if (black[e.var] && !g.dead(a)) {
         changers.push_back(a);
         break;
       }
@@ -425,7 +434,7 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
     if (actions[a].eff.empty()) return no_id;
     if (by_first_effect.empty())
       for (ActionId b = 0; b < actions.size(); ++b)
-        if (!actions[b].eff.empty())
+        if (!actions[b].eff.empty() && !g.dead(b))
           by_first_effect[(static_cast<std::uint64_t>(actions[b].eff[0].var) << 32) | actions[b].eff[0].value].push_back(b);
     const auto& e0 = actions[a].eff[0];
     const auto it = by_first_effect.find((static_cast<std::uint64_t>(e0.var) << 32) | e0.value);
@@ -481,7 +490,7 @@ RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p,
     if (stopped(c)) return r;
   }
   for (ActionId a = 0; a < na; ++a) {
-    bool ok = true;
+    bool ok = !g.dead(a);
     for (CondId c : g.action_conditions(a)) ok = ok && r.cond_satisfied[c];
     if (ok) r.applicable.push_back(a);
   }
@@ -493,7 +502,8 @@ RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p,
   std::vector<double> acc(na, 0.0);
   std::vector<std::uint32_t> reach_order(na, no_id);
   std::uint32_t reached_actions = 0;
-  for (ActionId a = 0; a < na; ++a) remaining[a] = static_cast<std::uint32_t>(g.action_conditions(a).size());
+  for (ActionId a = 0; a < na; ++a)  // a dead action keeps one condition more than it has: never reached
+    remaining[a] = static_cast<std::uint32_t>(g.action_conditions(a).size()) + (g.dead(a) ? 1 : 0);
 
   struct Fact {
     VarId var;

@@ -50,6 +50,10 @@ struct HbfParams {
   /// On every this-many-th re-expansion of a state, new samples for every condition of the graph
   /// (otherwise for the relaxed plan's conditions only); 0: never.
   std::size_t full_round_every = 4;
+  /// Refinable domains (domain requirement 11): refine the actions of each evaluated state's
+  /// relaxed plan, so that h counts refined actions only (a state through an unrefined action is
+  /// refined before it is used in any case).
+  bool refine_relaxed_plan = true;
   /// Deferred search: an open list of the preferred successors (helpful macros and actions) beside
   /// the one of all, taking turns, and this many extra turns for it whenever h improves.
   bool preferred_list = true;
@@ -83,6 +87,9 @@ struct HbfStats {
   std::size_t macros = 0;        ///< helpful macros proposed
   std::size_t loop_steps_dropped = 0;  ///< steps of the plan found that brought a state back (drop_plan_loops)
   std::size_t pruned_by_cost = 0;      ///< successors not generated under HbfParams::cost_bound
+  std::size_t refinements = 0;         ///< actions refined (domain requirement 11) before a state through them was used
+  std::size_t refinement_failures = 0; ///< of those, infeasible (dropped from the graph)
+  std::size_t refined_states_dropped = 0;  ///< states not used: an action on the way failed, or no longer applied
   std::size_t sampler_calls = 0, samples_produced = 0, duplicate_samples = 0, sampler_failures = 0;
   std::size_t graph_actions = 0, graph_conditions = 0, samplers = 0;
   std::size_t test_evaluations = 0, test_cache_hits = 0;
@@ -166,6 +173,7 @@ class HbfSearch {
     std::vector<ActionId> via;  // graph actions from the parent (several for a macro)
     std::size_t expansions;
     double g;  // bound_cost of the path from the start
+    bool refined = false;  // `via` refined and checked again (domain requirement 11)
   };
   struct Successor {
     std::vector<ActionId> via;
@@ -292,6 +300,7 @@ class HbfSearch {
   Evaluation evaluate(const State& s, std::size_t previous_expansions) {
     ++stats_.evaluations;
     RelaxedResult r = grow_backward_graph(s, previous_expansions);
+    if (params_.refine_relaxed_plan) refine_relaxed_plan(s, r);
     if ((params_.heuristic == HeuristicKind::RedBlack || params_.alternate_heuristic == HeuristicKind::RedBlack) &&
         r.goal_reachable) {
       const auto t0 = Clock::now();
@@ -359,6 +368,68 @@ class HbfSearch {
           ++reused_[t];
         }
     return ev;
+  }
+
+  // --- HBF's deferred evaluation (domain requirement 11) ---------------------------------------
+  // A state is used (evaluated, or taken as the goal) only once the actions that lead to it from
+  // its parent are refined. An action that fails refinement is dead for good; one that succeeds
+  // may answer its tests differently, so they are forgotten. The whole of `via` is then applied
+  // again from the parent's state: the state may have been generated before one of its actions
+  // was refined (through another state). False: the state must not be used (it is dropped).
+  bool refine_node(std::uint32_t node) {
+    if constexpr (!refinable_domain<D>) {
+      return true;
+    } else {
+      if (node == 0 || nodes_[node].refined) return true;
+      const auto& actions = graph_.actions();
+      for (ActionId a : nodes_[node].via)
+        if (!refine_action(a)) return drop_refined();
+      auto oracle = problem_.oracle();
+      State t = nodes_[nodes_[node].parent].state;
+      for (ActionId a : nodes_[node].via) {
+        if (!applicable(actions[a], t, oracle)) return drop_refined();
+        t = apply(actions[a], std::move(t));
+      }
+      nodes_[node].refined = true;
+      return true;
+    }
+  }
+  // Action a refined (once); false if it is dead.
+  bool refine_action(ActionId a) {
+    if constexpr (refinable_domain<D>) {
+      if (graph_.refined(a)) return !graph_.dead(a);
+      ++stats_.refinements;
+      SampleContext ctx{rng_, within(stop_, params_.seconds_per_sample)};
+      const auto t0 = Clock::now();
+      const bool feasible = problem_.domain().refine(problem_.spec(graph_.actions()[a]), ctx);
+      stats_.sampling_seconds += seconds_since(t0);
+      graph_.set_refined(a, feasible);
+      if (!feasible) ++stats_.refinement_failures;
+      else problem_.forget_tests_of(graph_.actions()[a].args);
+      return feasible;
+    }
+    return true;
+  }
+  // The heuristic of s counts on the actions of its relaxed plan: those are refined and s relaxed
+  // again until its relaxed plan holds refined actions only (HbfParams::refine_relaxed_plan), so
+  // that a stand-in's answers choose among the samples but do not decide h.
+  void refine_relaxed_plan(const State& s, RelaxedResult& r) {
+    if constexpr (refinable_domain<D>) {
+      for (int round = 0; round < 8 && r.goal_reachable; ++round) {
+        bool any = false;
+        for (ActionId a : r.relaxed_plan)
+          if (!graph_.refined(a)) {
+            refine_action(a);
+            any = true;
+          }
+        if (!any) return;
+        r = relax(s);
+      }
+    }
+  }
+  bool drop_refined() {
+    ++stats_.refined_states_dropped;
+    return false;
   }
 
   std::uint32_t add_node(std::uint32_t parent, Successor&& succ, double g) {
@@ -477,6 +548,10 @@ class HbfSearch {
       const std::optional<Entry> popped = pop();
       if (!popped) break;
       const Entry e = *popped;
+      if (!refine_node(e.node)) {
+        visited.erase(nodes_[e.node].state);  // another way to it may still work
+        continue;
+      }
       const bool reexpansion = nodes_[e.node].expansions > 0;
       Evaluation ev = evaluate(nodes_[e.node].state, nodes_[e.node].expansions);
       ++stats_.expansions;
@@ -511,8 +586,11 @@ class HbfSearch {
         const int tier = succ.tier;
         const std::uint32_t child = add_node(e.node, std::move(succ), *g);
         depth.push_back(depth[e.node] + 1);
+        if (problem_.goal_holds(nodes_[child].state)) {
+          if (refine_node(child)) return finish(Status::Solved, child);
+          continue;
+        }
         visited.emplace(nodes_[child].state, child);
-        if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
         push(key, key2, tier, child, tier <= 1, true);
       }
       if (unfinished)
@@ -541,6 +619,10 @@ class HbfSearch {
         if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
         const std::uint32_t id = queue.front();
         queue.pop_front();
+        if (!refine_node(id)) {
+          seen.erase(nodes_[id].state);
+          continue;
+        }
         Evaluation ev;
         if (id == current && pending) {
           ev = std::move(*pending);
@@ -570,7 +652,11 @@ class HbfSearch {
             continue;
           }
           const std::uint32_t child = add_node(id, std::move(succ), *g);
-          if (problem_.goal_holds(nodes_[child].state)) return finish(Status::Solved, child);
+          if (problem_.goal_holds(nodes_[child].state)) {
+            if (refine_node(child)) return finish(Status::Solved, child);
+            seen.erase(nodes_[child].state);
+            continue;
+          }
           queue.push_back(child);
         }
         if (id == current && ev.can_produce) queue.push_back(current);

@@ -66,6 +66,9 @@ struct StandingResult {
   Status status = Status::NoSolution;  ///< Solved, InvalidStart, InvalidGoal, SolesDiffer or NoSolution
   std::vector<VectorX> path;  ///< q_from, ..., q_to (whole-body configurations)
   bool used_rrt = false;
+  /// plan(..., allow_rrt = false) only: the straight path is blocked and the constrained
+  /// RRT-connect was not run (the caller may run it later: plan() with the same ends).
+  bool straight_blocked = false;
   std::size_t projections = 0;  ///< projections made (each one state check)
   std::string failure;          ///< what failed, for messages
   bool ok() const { return status == Status::Solved; }
@@ -220,9 +223,11 @@ class StandingPlanner {
 
   /// A standing trajectory q_from -> q_to with the soles of q_from fixed (q_to must have the same
   /// soles to the check's tolerance). Both ends must pass valid(). Straight projected path first,
-  /// then the constrained RRT-connect (within `stop`), both at the stated resolution.
+  /// then the constrained RRT-connect (within `stop`), both at the stated resolution. With
+  /// `allow_rrt` false a blocked straight path ends the call (`straight_blocked`): the ends are
+  /// checked and the cheap case answered, the expensive one left to a later call.
   StandingResult plan(const Eigen::Ref<const VectorX>& q_from, const Eigen::Ref<const VectorX>& q_to,
-                      const StopCondition& stop, Rng& rng) {
+                      const StopCondition& stop, Rng& rng, bool allow_rrt = true) {
     StandingResult r;
     projections_ = 0;
     proj_.set_soles_from(q_from);
@@ -244,7 +249,10 @@ class StandingPlanner {
       r.projections = projections_;
       return r;
     }
-    if (!params_.use_rrt) return fail(r, Status::NoSolution, "straight path blocked");
+    if (!params_.use_rrt || !allow_rrt) {
+      r.straight_blocked = params_.use_rrt;
+      return fail(r, Status::NoSolution, "straight path blocked");
+    }
     // Constrained RRT-connect in planning coordinates.
     r.used_rrt = true;
     State lo(dim_), hi(dim_);
