@@ -39,6 +39,7 @@
 #include "htamp/ik/localized_ik.hpp"
 #include "htamp/ik/stance_check.hpp"
 #include "htamp/ik/whole_body_ik.hpp"
+#include "htamp/kinematics/floating_base.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/task/domain.hpp"
 #include "htamp/walking/footsteps.hpp"

@@ -2,6 +2,7 @@
 // Problem<D>: a domain's data interned for planning (values, tests, templates, initial state, goal),
 // the lazy-test cache, and replay_plan, which re-checks a plan from scratch.
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <string>
