@@ -142,17 +142,19 @@ io::Scenario gates_instance(int k) {
 }
 
 /// The fewest actions that can solve an instance, and why (printed under the table):
-///   blocks_n<N>: 4N + 2. Each blue block needs a Pick, a MoveHolding (A and B are 3.2 m apart) and
+///   blocks_n<N>: 4N. Each blue block needs a Pick, a MoveHolding (A and B are 3.2 m apart) and
 ///     a Place; the robot walks to A first (it starts 1.3 m from A's edge) and back to A after
-///     each blue block but the last (1 + (N - 1) Moves). blue_1's cross of red blocks
-///     keeps every hand away until one red block has been picked and placed: 2 more.
+///     each blue block but the last (1 + (N - 1) Moves). blue_1's cross of red blocks keeps the
+///     search's motions away, but a standing trajectory drawn round the blocks that stay gets
+///     past it (action elimination finds one on some seeds: blocks_n2 plans of 8 actions that
+///     the validator passes), so no red move is counted.
 ///   gates_k<K>: 2K + 4. Each field closes the only way on and only its button, on the near side,
 ///     opens it: (Move, PressDown) per gate, then Move to `far`, Pick, MoveHolding, Place.
-int min_plan_length(const std::string& family, int n) { return family == "blocks" ? 4 * n + 2 : 2 * n + 4; }
+int min_plan_length(const std::string& family, int n) { return family == "blocks" ? 4 * n : 2 * n + 4; }
 const char* min_plan_length_rule(const std::string& family) {
   return family == "blocks"
-             ? "blocks_n<N>: 4N + 2 = 1 Move to A, per blue block Pick + MoveHolding + Place, a Move back to A between "
-               "blue blocks (N - 1), and one red block of blue_1's cross picked and placed (2)"
+             ? "blocks_n<N>: 4N = 1 Move to A, per blue block Pick + MoveHolding + Place, a Move back to A between "
+               "blue blocks (N - 1); a motion drawn round blue_1's cross of red blocks gets past it, so no red move"
              : "gates_k<K>: 2K + 4 = (Move, PressDown) per gate, then Move, Pick, MoveHolding, Place";
 }
 

@@ -477,15 +477,19 @@ class HumanoidGeometry {
     m.pending = false;
     ++counters_.standing_refined;
     const bool holding_any = m.holding_in || m.holding_out;
-    if (holding_any) attach_held(m.grasp);
     const VectorX q_walk = robot_->walk_ready_at(rec_.stances[m.stance].base);
-    const walking::StandingResult trajectory = standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
-    detach_held();
     Manipulation real = m;
-    real.trajectory.clear();
-    real.fields_hit.clear();
-    bool ok = trajectory.ok();
-    if (ok) {
+    bool ok = false;
+    // A motion the checks below refuse (it passes a field or nears an object the stand-in does
+    // not) is planned again, with the RRT-connect's next random draws.
+    for (int attempt = 0; attempt < params_.refine_attempts && !ok && !ctx.budget.should_stop(); ++attempt) {
+      if (holding_any) attach_held(m.grasp);
+      const walking::StandingResult trajectory = standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
+      detach_held();
+      real.trajectory.clear();
+      real.fields_hit.clear();
+      ok = trajectory.ok();
+      if (!ok) continue;
       std::vector<Waypoint> waypoints = with_frames(trajectory.path);
       const bool pick_or_place = m.type == Manipulation::Type::Pick || m.type == Manipulation::Type::Place;
       ok = !pick_or_place || clears_manipulated_object(waypoints, real);

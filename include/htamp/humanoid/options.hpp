@@ -81,6 +81,7 @@ struct GeometryParams {
   /// stand-in does not, is dropped.
   bool lazy_standing = true;
   double pending_reach_margin = 0.25;  ///< [m]
+  int refine_attempts = 3;  ///< standing trajectories planned for a pending motion before it is refused
   bool trace = false;                      ///< print each seed's stance, IK, approach and standing outcome to stderr
   /// Grasp seeds for Algorithm 2 in place of the robot's generated ones (io::load_seeds reads
   /// a file of them, io::check_seeds_against checks it fits the model). Null: the robot's.
