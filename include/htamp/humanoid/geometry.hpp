@@ -39,6 +39,7 @@
 #include "htamp/ik/localized_ik.hpp"
 #include "htamp/ik/stance_check.hpp"
 #include "htamp/ik/whole_body_ik.hpp"
+#include "htamp/kinematics/floating_base.hpp"
 #include "htamp/io/scenario.hpp"
 #include "htamp/task/domain.hpp"
 #include "htamp/walking/footsteps.hpp"
@@ -446,11 +447,7 @@ class HumanoidGeometry {
       m.stance = add_stance(base);
       m.pending = true;
       m.q_target = *q;
-      // The stand-in is the two ends, walk-ready and target: optimistic about what the motion
-      // between sweeps, so that the relaxed plan takes the action and refines it (the straight
-      // interpolation sweeps the table that blocked it, where the detour will not go, and kept
-      // the search off such samples: docs/humanoid.md, Lazy standing).
-      record_motion(m, with_frames(std::vector<VectorX>{q_walk, *q}), grasp, holding_any);
+      record_motion(m, with_frames(straight_interpolation(q_walk, *q)), grasp, holding_any);
       m.reach_radius += params_.pending_reach_margin;
       ++counters_.standing_deferred;
       m.seconds = seconds_since(t0);
@@ -759,6 +756,29 @@ class HumanoidGeometry {
            (holding && (world_.statics.held_hits_world(kin_.world_T_frame) || world_.statics.held_hits_robot(kin_.world_T_frame)));
   }
   bool arm_in_world_collision(const VectorX& q, bool holding) { return config_collides(q, holding); }
+
+  /// Lazy standing's stand-in for a pending motion: walk-ready -> target interpolated straight in
+  /// the configuration (pelvis orientation by slerp), unchecked, at the standing planner's joint
+  /// resolution or finer, at least 4 steps.
+  std::vector<VectorX> straight_interpolation(const VectorX& a, const VectorX& b) const {
+    const Index nb = kin::floating_base_nq;
+    const double joint = (b.tail(b.size() - nb) - a.tail(a.size() - nb)).cwiseAbs().maxCoeff();
+    const int n = std::max(4, static_cast<int>(std::ceil(joint / params_.standing.max_joint_step)));
+    const Quaternion qa = kin::base_quaternion(a).normalized(), qb = kin::base_quaternion(b).normalized();
+    std::vector<VectorX> out;
+    out.reserve(static_cast<std::size_t>(n) + 1);
+    for (int i = 0; i <= n; ++i) {
+      const double s = static_cast<double>(i) / n;
+      VectorX q = a + s * (b - a);
+      const Quaternion r = qa.slerp(s, qb);
+      q[3] = r.x();
+      q[4] = r.y();
+      q[5] = r.z();
+      q[6] = r.w();
+      out.push_back(std::move(q));
+    }
+    return out;
+  }
 
   /// The configurations of a trajectory with their frames (forward kinematics once per waypoint).
   std::vector<Waypoint> with_frames(const std::vector<VectorX>& trajectory) {

@@ -75,11 +75,10 @@ struct GeometryParams {
   /// HBF's deferred evaluation of standing trajectories (task/domain.hpp requirement 11): a
   /// sampled manipulation whose straight path is blocked is recorded with the constrained
   /// RRT-connect still to run, and it runs only when the search applies the action (most samples
-  /// never are). Until then the lazy tests see a stand-in, the walk-ready and target
-  /// configurations, its reach sphere grown by `pending_reach_margin` so that the action is
-  /// conditioned on the objects a detour may touch; a refined motion that may touch another
-  /// object, or passes a force field the stand-in does not, is planned again, up to
-  /// `refine_attempts` times, and then dropped.
+  /// never are). Until then the lazy tests see the straight interpolation, its reach sphere
+  /// grown by `pending_reach_margin` so that the action is conditioned on the objects a detour
+  /// may touch; a refined motion that may touch another object, or passes a force field the
+  /// stand-in does not, is dropped.
   bool lazy_standing = true;
   double pending_reach_margin = 0.25;  ///< [m]
   int refine_attempts = 3;  ///< standing trajectories planned for a pending motion before it is refused

@@ -88,8 +88,8 @@ struct Manipulation {
   double seconds = 0;  ///< wall time of the sampler call that made it (its IK and standing trajectory)
   /// Lazy standing (GeometryParams::lazy_standing): the straight path was blocked and the
   /// constrained RRT-connect waits for the search to apply the action
-  /// (HumanoidGeometry::refine_manipulation). Meanwhile `trajectory` holds the two ends,
-  /// walk-ready and `q_target`, standing in for the motion in the lazy tests.
+  /// (HumanoidGeometry::refine_manipulation). Meanwhile `trajectory` is the unchecked straight
+  /// interpolation walk-ready -> `q_target`, standing in for the motion in the lazy tests.
   bool pending = false;
   bool infeasible = false;  ///< refined, and its standing trajectory failed
   VectorX q_target;         ///< pending: the target configuration
