@@ -469,7 +469,8 @@ class HumanoidGeometry {
   /// manipulation k now (the constrained RRT-connect, as sample_manipulation would have) and
   /// checks it as sample_manipulation does. It replaces the stand-in only if it may touch no
   /// object the stand-in may not and passes no force field the stand-in does not: the action's
-  /// conditions were made from those. False (the record marked infeasible) otherwise.
+  /// conditions were made from those. Up to `refine_attempts` trajectories are planned; false
+  /// (the record marked infeasible) when none passes.
   bool refine_manipulation(std::size_t k, task::SampleContext& ctx) {
     Manipulation& m = rec_.manipulations[k];
     if (!m.pending) return !m.infeasible;
