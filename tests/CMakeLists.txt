@@ -151,12 +151,11 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                    -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
   set_tests_properties(cli/heuristic_rb_puzzle PROPERTIES TIMEOUT 300)
   # h_FF and the red-black value taking turns in the deferred search: the DRC-HUBO's puzzle at seed
-  # 2, where deferred search with h_FF alone takes 3.8k expansions (3.2 s) to a 40-step plan,
-  # solved in 137 expansions (0.7 s, 28 steps).
+  # 1, where deferred search with h_FF alone times out (60 s), solved in about a second.
   add_test(NAME cli/heuristic_ff_rb_gbfs_puzzle
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan>
-                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/puzzle.json;--search;gbfs;--heuristic;ff+rb;--seed;2;--time-limit;30;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/heuristic_ff_rb.plan.json"
-                   -DEXPECT=0 "-DMATCH=seed 2: solved"
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/puzzle.json;--search;gbfs;--heuristic;ff+rb;--seed;1;--time-limit;30;--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/heuristic_ff_rb.plan.json"
+                   -DEXPECT=0 "-DMATCH=seed 1: solved"
                    -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
   set_tests_properties(cli/heuristic_ff_rb_gbfs_puzzle PROPERTIES TIMEOUT 300)
   add_test(NAME cli/heuristic_bad_value

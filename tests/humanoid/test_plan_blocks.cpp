@@ -50,11 +50,7 @@ TEST_CASE("blocks: plan with a fixed seed, and the validator accepts the plan", 
   }
   CHECK(first_red_place >= 0);
   CHECK(blue_1_pick > first_red_place);
-  // Lazy standing (HBF's deferred evaluation): samples whose straight path is blocked wait for the
-  // search, and most are never planned (every plan step was: the planner checks it).
-  CHECK(out.counters.standing_deferred > 0);
-  CHECK(out.counters.standing_refined > 0);
-  CHECK(out.counters.standing_refined < out.counters.standing_deferred);
+  CHECK(out.counters.standing_deferred == 0);  // lazy standing is off by default
   // A pick sampled while one state was evaluated was proposed again from a later state (the
   // reuse that coupling the standing trajectories to Pick is for, paper section III).
   REQUIRE(out.search.by_template.size() > humanoid::pick_template);
@@ -87,6 +83,27 @@ TEST_CASE("blocks: plan with a fixed seed, and the validator accepts the plan", 
 // The planner is generic over the collision backend: blocks planned with the primitive backend
 // (htamp's exact tests only) and with FCL sending every pair to FCL's own narrow phase, each plan
 // accepted by the validator in FCL (FclOnly). The counter proves FCL did the planner's tests.
+// Lazy standing (HBF's deferred evaluation, GeometryParams::lazy_standing): samples whose straight
+// path is blocked wait for the search, most are never planned, and every plan step was (the
+// planner checks it); the plan passes the validator.
+TEST_CASE("blocks: lazy standing defers blocked standing trajectories, and the plan validates", "[humanoid][plan]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  humanoid::PlannerOptions options;
+  options.seed = 1;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  options.geometry.lazy_standing = true;
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
+  INFO("reason: " << out.plan.reason);
+  REQUIRE(out.solved());
+  CHECK(out.counters.standing_deferred > 0);
+  CHECK(out.counters.standing_refined > 0);
+  CHECK(out.counters.standing_refined < out.counters.standing_deferred);
+  CHECK(out.search.refinements > 0);
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, out.plan);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
+  CHECK(report.valid());
+}
+
 TEST_CASE("blocks: planned in the primitive backend and in FCL's own narrow phase, both valid",
           "[humanoid][plan][backends]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");

@@ -79,7 +79,9 @@ struct GeometryParams {
   /// grown by `pending_reach_margin` so that the action is conditioned on the objects a detour
   /// may touch; a refined motion that may touch another object, or passes a force field the
   /// stand-in does not, is dropped.
-  bool lazy_standing = true;
+  /// Off by default: on, the puzzle plans 20 to 30 % faster, but swap seeds 21, 36 and 38 time
+  /// out where every seed of 1-50 solves with it off (docs/humanoid.md, Lazy standing).
+  bool lazy_standing = false;
   double pending_reach_margin = 0.25;  ///< [m]
   int refine_attempts = 3;  ///< standing trajectories planned for a pending motion before it is refused
   bool trace = false;                      ///< print each seed's stance, IK, approach and standing outcome to stderr

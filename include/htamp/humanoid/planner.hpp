@@ -55,6 +55,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   static_assert(task::refinable_domain<HumanoidDomain<Geometry>>);
   task::HbfParams hp = options.hbf;
   hp.samples_per_evaluation = gp.samples_per_evaluation;
+  hp.refine_relaxed_plan = hp.refine_relaxed_plan && gp.lazy_standing;  // else nothing is pending
   hp.progress_every = options.progress ? options.progress_every : 0;
   Rng rng(options.seed);
   const auto result = task::plan_hbf(domain, hp, rng, stop, options.progress);
