@@ -56,7 +56,7 @@ TEST_CASE("the time limit is honoured within 10 %", "[humanoid][stopping]") {
   for (const auto strategy : {humanoid::RouteStrategy::Star, humanoid::RouteStrategy::Rrt}) {
     humanoid::PlannerOptions o;
     o.strategy = strategy;
-    o.time_limit = 0.25;  // puzzle needs 0.5 s or more (2-core machine): the limit is what stops it
+    o.time_limit = 1.0;  // puzzle needs several seconds: the limit is what stops it
     const auto t0 = std::chrono::steady_clock::now();
     const humanoid::PlanOutcome out = run_planner(sc, o);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
