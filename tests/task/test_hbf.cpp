@@ -255,13 +255,13 @@ namespace {
 struct RefinedLineWorld : toy::LineWorld {
   double refused_lo = 0, refused_hi = 0;
   mutable std::size_t refined = 0, refused = 0;
-  bool refine(const ActionSpec<Value>& a, SampleContext&) const {
-    if (a.template_id != place) return true;
+  Refinement refine(const ActionSpec<Value>& a, SampleContext&) const {
+    if (a.template_id != place) return Refinement::Unchanged;
     ++refined;
     const double p = num(a.args[1]);
-    if (p < refused_lo || p > refused_hi) return true;
+    if (p < refused_lo || p > refused_hi) return Refinement::Refined;
     ++refused;
-    return false;
+    return Refinement::Infeasible;
   }
 };
 static_assert(refinable_domain<RefinedLineWorld>);

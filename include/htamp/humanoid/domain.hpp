@@ -182,13 +182,13 @@ class HumanoidDomain {
   // --- HBF's deferred evaluation (task/domain.hpp requirement 11) ---------------------------
   /// A manipulation sampled with its standing trajectory pending (lazy standing) is planned when
   /// the search first applies its action; walks have nothing deferred.
-  bool refine(const task::ActionSpec<Value>& a, task::SampleContext& ctx) const {
+  task::Refinement refine(const task::ActionSpec<Value>& a, task::SampleContext& ctx) const {
     switch (a.template_id) {
       case pick_template:
       case place_template: return geo_->refine_manipulation(a.args[4].id, ctx);
       case press_down_template:
       case press_release_template: return geo_->refine_manipulation(a.args[2].id, ctx);
-      default: return true;
+      default: return task::Refinement::Unchanged;
     }
   }
 

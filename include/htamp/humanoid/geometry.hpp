@@ -469,11 +469,11 @@ class HumanoidGeometry {
   /// manipulation k now (the constrained RRT-connect, as sample_manipulation would have) and
   /// checks it as sample_manipulation does. It replaces the stand-in only if it may touch no
   /// object the stand-in may not and passes no force field the stand-in does not: the action's
-  /// conditions were made from those. Up to `refine_attempts` trajectories are planned; false
-  /// (the record marked infeasible) when none passes.
-  bool refine_manipulation(std::size_t k, task::SampleContext& ctx) {
+  /// conditions were made from those. Up to `refine_attempts` trajectories are planned;
+  /// Infeasible (the record marked so) when none passes, Unchanged for a motion not pending.
+  task::Refinement refine_manipulation(std::size_t k, task::SampleContext& ctx) {
     Manipulation& m = rec_.manipulations[k];
-    if (!m.pending) return !m.infeasible;
+    if (!m.pending) return m.infeasible ? task::Refinement::Infeasible : task::Refinement::Unchanged;
     const Clock::time_point t0 = Clock::now();
     m.pending = false;
     ++counters_.standing_refined;
@@ -505,14 +505,14 @@ class HumanoidGeometry {
     if (!ok) {
       m.infeasible = true;
       ++counters_.refine_failures;
-      return false;
+      return task::Refinement::Infeasible;
     }
     m.trajectory = std::move(real.trajectory);
     m.fields_hit = std::move(real.fields_hit);
     m.reach_center = real.reach_center;
     m.reach_radius = real.reach_radius;
     m.q_target.resize(0);
-    return true;
+    return task::Refinement::Refined;
   }
 
   /// A walking route between two stances (holding an object with `grasp` when `holding`).

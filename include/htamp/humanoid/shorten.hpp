@@ -177,7 +177,7 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
         const task::ActionSpec<Value> redrawn = redrawn_with(index);
         if (!applies_there(redrawn)) continue;
         task::SampleContext ctx{rng, stop};
-        if (!geo.refine_manipulation(index, ctx)) continue;
+        if (geo.refine_manipulation(index, ctx) == task::Refinement::Infeasible) continue;
         problem.forget_tests_of(problem.instantiate(redrawn).args);
       }
       if (fits(index)) return true;

@@ -38,6 +38,9 @@ struct SampleContext {
   StopCondition budget; ///< this call's budget (per-sample time, the planner's deadline and cancel flag)
 };
 
+/// What a refinement did (domain requirement 11).
+enum class Refinement { Infeasible, Unchanged, Refined };
+
 /// A domain for the HBF planner.
 ///
 /// Syntactic requirements (checked by the concept): the members used below.
@@ -65,14 +68,14 @@ struct SampleContext {
 ///     heuristic (HeuristicKind::RedBlack) keeps single-valued: those whose one-value-at-a-time
 ///     nature the plan must work around (a hand holds one thing; a switch is up or down). Without
 ///     it, RedBlack is h_FF.
-/// 11. Optional (`refinable_domain`): `bool refine(const ActionSpec<Value>& a, SampleContext& ctx)
-///     const`, HBF's deferred evaluation of a sample's expensive part. A sampler may produce an
+/// 11. Optional (`refinable_domain`): `Refinement refine(const ActionSpec<Value>& a, SampleContext&
+///     ctx) const`, HBF's deferred evaluation of a sample's expensive part. A sampler may produce an
 ///     action whose costly geometry is not computed yet (its tests answered from a stand-in that
 ///     may be optimistic). Before the search evaluates a state reached through a or takes it as the
-///     goal, it calls refine(a) once: false means a is infeasible after all (the planner drops it
-///     from the graph for good); true means a is now fully computed, and its tests may answer
+///     goal, it calls refine(a) once: Infeasible means a is infeasible after all (the planner drops
+///     it from the graph for good); Refined means a is now fully computed, and its tests may answer
 ///     differently (the planner forgets their cached answers and checks a again from the state it
-///     was applied in). An action with nothing deferred returns true.
+///     was applied in); Unchanged means a had nothing deferred.
 template <class D>
 concept domain =
     std::equality_comparable<typename D::Value> && std::copy_constructible<typename D::Value> &&
@@ -95,7 +98,7 @@ concept domain =
 /// A domain with requirement 11: some sampled actions are refined when the search applies them.
 template <class D>
 concept refinable_domain = domain<D> && requires(const D& d, const ActionSpec<typename D::Value>& a, SampleContext& ctx) {
-  { d.refine(a, ctx) } -> std::same_as<bool>;
+  { d.refine(a, ctx) } -> std::same_as<Refinement>;
 };
 
 }  // namespace htamp::task

@@ -86,13 +86,15 @@ class ReachabilityGraph {
     const auto it = eq_index_.find(key(x, v));
     return it == eq_index_.end() ? no_id : it->second;
   }
-  /// Refinement (domain requirement 11): whether action a was refined, and whether it turned out
-  /// infeasible. A dead action is applicable in no state and reached in no relaxation.
+  /// Refinement (domain requirement 11): whether action a was refined, whether that changed it,
+  /// and whether it turned out infeasible. A dead action is applicable in no state and reached in
+  /// no relaxation.
   bool refined(ActionId a) const { return a < refined_.size() && refined_[a] != 0; }
-  bool dead(ActionId a) const { return a < refined_.size() && refined_[a] == 2; }
-  void set_refined(ActionId a, bool feasible) {
+  bool changed(ActionId a) const { return a < refined_.size() && refined_[a] == 1 + static_cast<char>(Refinement::Refined); }
+  bool dead(ActionId a) const { return a < refined_.size() && refined_[a] == 1 + static_cast<char>(Refinement::Infeasible); }
+  void set_refined(ActionId a, Refinement r) {
     if (refined_.size() <= a) refined_.resize(actions_.size(), 0);
-    refined_[a] = feasible ? 1 : 2;
+    refined_[a] = static_cast<char>(1 + static_cast<char>(r));
   }
   std::size_t sampler_count() const noexcept { return samplers_.size(); }
   const std::map<std::string, SamplerStats>& sampler_stats() const noexcept { return sampler_stats_; }
@@ -226,7 +228,7 @@ class ReachabilityGraph {
   std::unordered_map<std::uint64_t, CondId> eq_index_;       // lookups only
   std::map<VarId, std::vector<CondId>> tests_on_var_;
   std::vector<ActionInstance> actions_;
-  std::vector<char> refined_;  // per action: 0 not refined, 1 refined, 2 dead (requirement 11)
+  std::vector<char> refined_;  // per action: 0 not refined, else 1 + its Refinement (requirement 11)
   std::vector<std::vector<CondId>> action_cons_;
   std::map<std::pair<TemplateId, std::vector<ValueId>>, ActionId> action_index_;
   std::deque<SamplerRecord> samplers_;

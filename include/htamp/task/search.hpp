@@ -87,7 +87,7 @@ struct HbfStats {
   std::size_t macros = 0;        ///< helpful macros proposed
   std::size_t loop_steps_dropped = 0;  ///< steps of the plan found that brought a state back (drop_plan_loops)
   std::size_t pruned_by_cost = 0;      ///< successors not generated under HbfParams::cost_bound
-  std::size_t refinements = 0;         ///< actions refined (domain requirement 11) before a state through them was used
+  std::size_t refinements = 0;         ///< actions a refinement changed or refused (domain requirement 11)
   std::size_t refinement_failures = 0; ///< of those, infeasible (dropped from the graph)
   std::size_t refined_states_dropped = 0;  ///< states not used: an action on the way failed, or no longer applied
   std::size_t sampler_calls = 0, samples_produced = 0, duplicate_samples = 0, sampler_failures = 0;
@@ -372,23 +372,28 @@ class HbfSearch {
 
   // --- HBF's deferred evaluation (domain requirement 11) ---------------------------------------
   // A state is used (evaluated, or taken as the goal) only once the actions that lead to it from
-  // its parent are refined. An action that fails refinement is dead for good; one that succeeds
-  // may answer its tests differently, so they are forgotten. The whole of `via` is then applied
-  // again from the parent's state: the state may have been generated before one of its actions
-  // was refined (through another state). False: the state must not be used (it is dropped).
+  // its parent are refined. An action that fails refinement is dead for good; one that a
+  // refinement changed may answer its tests differently, so they are forgotten, and `via` is
+  // applied again from the parent's state (the state may have been generated before one of its
+  // actions was refined, through another state). False: the state must not be used (dropped).
   bool refine_node(std::uint32_t node) {
     if constexpr (!refinable_domain<D>) {
       return true;
     } else {
       if (node == 0 || nodes_[node].refined) return true;
       const auto& actions = graph_.actions();
-      for (ActionId a : nodes_[node].via)
-        if (!refine_action(a)) return drop_refined();
-      auto oracle = problem_.oracle();
-      State t = nodes_[nodes_[node].parent].state;
+      bool changed = false;
       for (ActionId a : nodes_[node].via) {
-        if (!applicable(actions[a], t, oracle)) return drop_refined();
-        t = apply(actions[a], std::move(t));
+        if (!refine_action(a)) return drop_refined();
+        changed = changed || graph_.changed(a);
+      }
+      if (changed) {
+        auto oracle = problem_.oracle();
+        State t = nodes_[nodes_[node].parent].state;
+        for (ActionId a : nodes_[node].via) {
+          if (!applicable(actions[a], t, oracle)) return drop_refined();
+          t = apply(actions[a], std::move(t));
+        }
       }
       nodes_[node].refined = true;
       return true;
@@ -398,15 +403,15 @@ class HbfSearch {
   bool refine_action(ActionId a) {
     if constexpr (refinable_domain<D>) {
       if (graph_.refined(a)) return !graph_.dead(a);
-      ++stats_.refinements;
       SampleContext ctx{rng_, within(stop_, params_.seconds_per_sample)};
       const auto t0 = Clock::now();
-      const bool feasible = problem_.domain().refine(problem_.spec(graph_.actions()[a]), ctx);
+      const Refinement r = problem_.domain().refine(problem_.spec(graph_.actions()[a]), ctx);
       stats_.sampling_seconds += seconds_since(t0);
-      graph_.set_refined(a, feasible);
-      if (!feasible) ++stats_.refinement_failures;
-      else problem_.forget_tests_of(graph_.actions()[a].args);
-      return feasible;
+      graph_.set_refined(a, r);
+      if (r != Refinement::Unchanged) ++stats_.refinements;
+      if (r == Refinement::Infeasible) ++stats_.refinement_failures;
+      if (r == Refinement::Refined) problem_.forget_tests_of(graph_.actions()[a].args);
+      return r != Refinement::Infeasible;
     }
     return true;
   }
@@ -416,12 +421,9 @@ class HbfSearch {
   void refine_relaxed_plan(const State& s, RelaxedResult& r) {
     if constexpr (refinable_domain<D>) {
       for (int round = 0; round < 8 && r.goal_reachable; ++round) {
-        bool any = false;
+        bool any = false;  // a refinement that changes what the relaxation sees
         for (ActionId a : r.relaxed_plan)
-          if (!graph_.refined(a)) {
-            refine_action(a);
-            any = true;
-          }
+          if (!graph_.refined(a)) any = !refine_action(a) || graph_.changed(a) || any;
         if (!any) return;
         r = relax(s);
       }
