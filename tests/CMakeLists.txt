@@ -102,10 +102,10 @@ endif()
 # a small sweep of scenarios and route strategies (benchmarks/run scenarios runs 20 seeds of each).
 # Deferred routes fail on swap and puzzle by design (as in the paper): checked on blocks only.
 if(TARGET htamp-plan AND TARGET htamp-validate)
-  # The JVRC-1's puzzle at seed 3: 15 % of its seeds time out in the search (85 % of 20 in
-  # benchmarks/run scenarios --robot jvrc1: seeds 7, 16, 18); this sweep is about valid plans.
+  # A run may name its seed (scenario:strategy:seed); this sweep is about valid plans, not about
+  # the search's outliers (the JVRC-1's puzzle at seed 3 took 44 s here and timed out on CI).
   foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt
-              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star:3)
+              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star)
     string(REPLACE ":" ";" parts ${run})
     list(GET parts 0 scenario)
     list(GET parts 1 strategy)
