@@ -102,24 +102,30 @@ endif()
 # a small sweep of scenarios and route strategies (benchmarks/run scenarios runs 20 seeds of each).
 # Deferred routes fail on swap and puzzle by design (as in the paper): checked on blocks only.
 if(TARGET htamp-plan AND TARGET htamp-validate)
-  # A run may name its seed (scenario:strategy:seed); this sweep is about valid plans, not about
-  # the search's outliers (the JVRC-1's puzzle at seed 3 took 44 s here and timed out on CI).
+  # A run may name its seed and a bound on the search's expansions (scenario:strategy:seed:max).
+  # The JVRC-1's puzzle at seed 3 sat on an h_FF plateau after the first block (36890 expansions,
+  # 44 s; enforced hill climbing took the walks to every sampled stance before the chain of
+  # relaxed-plan steps that leaves it); with preferred successors first it takes 1177.
   foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt
-              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star)
+              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star puzzle_jvrc1:star:3:5000)
     string(REPLACE ":" ";" parts ${run})
     list(GET parts 0 scenario)
     list(GET parts 1 strategy)
     set(seed 1)
+    set(max_expansions 0)
+    set(name cli/plan_and_validate_${scenario}_${strategy})
     list(LENGTH parts n)
     if(n GREATER 2)
       list(GET parts 2 seed)
+      list(GET parts 3 max_expansions)
+      set(name ${name}_seed${seed})
     endif()
-    add_test(NAME cli/plan_and_validate_${scenario}_${strategy}
+    add_test(NAME ${name}
              COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan> -DVALIDATE=$<TARGET_FILE:htamp-validate>
                      -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/${scenario}.json -DSTRATEGY=${strategy}
-                     -DSEED=${seed} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenarios
+                     -DSEED=${seed} -DMAX_EXPANSIONS=${max_expansions} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scenarios/seed${seed}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_and_validate.cmake)
-    set_tests_properties(cli/plan_and_validate_${scenario}_${strategy} PROPERTIES TIMEOUT 300)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300)
   endforeach()
   # Room layouts (examples/scenarios/layouts/): tables against a wall, in a corner, back to back,
   # and in a gap the walking volume fits only facing the table; each reached from its open sides.

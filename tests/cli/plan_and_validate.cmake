@@ -1,7 +1,8 @@
 # Plans a scenario with htamp-plan (fixed seed) and re-checks the plan with htamp-validate: the
 # planner must solve it, the independent validator must find no violation, and no walking action
 # may follow another (the planner joins consecutive walks into one).
-# Invoked by ctest with -DPLAN=... -DVALIDATE=... -DSCENARIO=... -DOUT=... [-DSTRATEGY=star] [-DSEED=1].
+# Invoked by ctest with -DPLAN=... -DVALIDATE=... -DSCENARIO=... -DOUT=... [-DSTRATEGY=star] [-DSEED=1]
+# [-DMAX_EXPANSIONS=N: the search may expand at most N states].
 if(NOT STRATEGY)
   set(STRATEGY star)
 endif()
@@ -17,6 +18,12 @@ execute_process(COMMAND ${PLAN} ${SCENARIO} --strategy ${STRATEGY} --seed ${SEED
 message(STATUS "${out}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "htamp-plan ${name} (${STRATEGY}): exit status ${rc}\n${out}${err}")
+endif()
+if(MAX_EXPANSIONS)
+  string(REGEX MATCH "expansions ([0-9]+)" found "${out}")
+  if(NOT found OR CMAKE_MATCH_1 GREATER MAX_EXPANSIONS)
+    message(FATAL_ERROR "htamp-plan ${name} (${STRATEGY}, seed ${SEED}): ${CMAKE_MATCH_1} expansions, more than ${MAX_EXPANSIONS}")
+  endif()
 endif()
 execute_process(COMMAND ${VALIDATE} ${SCENARIO} ${plan}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)

@@ -25,6 +25,15 @@ io::Scenario unsolvable_scenario(const std::string& name) {
   return io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/unsolvable/" + name + ".json");
 }
 
+// The puzzle with both fields off as well: the wiring keeps exactly one on, which the delete
+// relaxation does not see, so the search never ends by itself (however fast it gets) and only the
+// limit or the cancel flag stops it.
+io::Scenario endless_puzzle() {
+  io::Scenario sc = example_scenario("puzzle");
+  sc.goal.force_fields = {{"field_far", false}, {"field_near", false}};
+  return sc;
+}
+
 // Within 10 % of the limit in Release builds. Sanitizer builds run everything 10-20 times slower,
 // so an operation that does not poll the stop condition (one relaxed-reachability pass of HBF)
 // takes longer there: they check the bound loosely (the point there is that nothing hangs).
@@ -52,11 +61,11 @@ std::string without_timing(io::Plan p) {
 
 TEST_CASE("the time limit is honoured within 10 %", "[humanoid][stopping]") {
   warm_up();
-  const io::Scenario sc = example_scenario("puzzle");
+  const io::Scenario sc = endless_puzzle();
   for (const auto strategy : {humanoid::RouteStrategy::Star, humanoid::RouteStrategy::Rrt}) {
     humanoid::PlannerOptions o;
     o.strategy = strategy;
-    o.time_limit = 1.0;  // puzzle needs several seconds: the limit is what stops it
+    o.time_limit = 1.0;
     const auto t0 = std::chrono::steady_clock::now();
     const humanoid::PlanOutcome out = run_planner(sc, o);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -69,7 +78,7 @@ TEST_CASE("the time limit is honoured within 10 %", "[humanoid][stopping]") {
 
 TEST_CASE("a cancel flag set from another thread stops the planner", "[humanoid][stopping]") {
   warm_up();
-  const io::Scenario sc = example_scenario("puzzle");
+  const io::Scenario sc = endless_puzzle();
   std::atomic<bool> cancel{false};
   humanoid::PlannerOptions o;
   o.time_limit = 60.0;

@@ -8,6 +8,7 @@
 // former when a plateau is exhausted.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -54,6 +55,12 @@ struct HbfParams {
   /// relaxed plan, so that h counts refined actions only (a state through an unrefined action is
   /// refined before it is used in any case).
   bool refine_relaxed_plan = true;
+  /// Enforced hill climbing: a round takes the preferred successors (helpful macros and actions)
+  /// breadth-first before the others, giving the others one turn in every this many (0: one
+  /// breadth-first queue of all, FF's order without its pruning). The escape from a plateau is
+  /// mostly a chain of relaxed-plan steps, each state's own, a few levels deep; taken level by
+  /// level among all successors it is reached only after every walk to every sampled stance.
+  std::size_t ehc_other_turn_every = 4;
   /// Deferred search: an open list of the preferred successors (helpful macros and actions) beside
   /// the one of all, taking turns, and this many extra turns for it whenever h improves.
   bool preferred_list = true;
@@ -606,21 +613,44 @@ class HbfSearch {
 
   // --- Search control 2: enforced hill climbing ---------------------------------------------------
   // Breadth-first from the current state until a state with a strictly better h is found, then commit
-  // to it. The round's initial state stays in the queue while its samplers can produce, so a plateau
+  // to it. Preferred successors (helpful macros and actions) first: states reached by them only are
+  // taken before the others, which get every HbfParams::ehc_other_turn_every-th turn (FF prunes
+  // the others; here they wait, so the round stays complete). The round's initial state stays in the queue while its samplers can produce, so a plateau
   // is left through new samples rather than declared a dead end; an exhausted one hands over to
   // deferred_best_first.
   HbfResult<Value> enforced_hill_climbing() {
     std::uint32_t current = 0;
     std::optional<double> best_h;
     std::optional<Evaluation> pending;  // the evaluation that made `current` the current state
+    std::vector<char> preferred_path(nodes_.size(), 0);  // per node: reached from the round's state by preferred steps
     while (true) {
-      std::deque<std::uint32_t> queue{current};
+      // queues[0]: the current state and states reached by preferred successors only, in
+      // breadth-first order; queues[1]: the others (a non-preferred step on the way).
+      std::array<std::deque<std::uint32_t>, 2> queues;
+      queues[0].push_back(current);
+      std::size_t turn = 0;
+      auto pop = [&]() -> std::optional<std::uint32_t> {
+        const std::size_t every = params_.ehc_other_turn_every;
+        int q = queues[0].empty() ? 1 : 0;
+        if (every == 0 || (++turn % every == 0 && !queues[1].empty())) q = queues[1].empty() ? 0 : 1;
+        if (queues[q].empty()) return std::nullopt;
+        const std::uint32_t id = queues[q].front();
+        queues[q].pop_front();
+        return id;
+      };
+      // Without preferred-first rounds every successor shares one queue (queues[1] stays empty).
+      auto queue_of = [&](int tier) -> std::deque<std::uint32_t>& {
+        return params_.ehc_other_turn_every == 0 || tier <= 1 ? queues[0] : queues[1];
+      };
       std::unordered_set<State, StateHash> seen{nodes_[current].state};  // lookups only
+      preferred_path.resize(nodes_.size(), 0);
+      preferred_path[current] = 1;
       bool improved = false;
-      while (!queue.empty() && !improved) {
+      while (!improved) {
         if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
-        const std::uint32_t id = queue.front();
-        queue.pop_front();
+        const std::optional<std::uint32_t> next = pop();
+        if (!next) break;
+        const std::uint32_t id = *next;
         if (!refine_node(id)) {
           seen.erase(nodes_[id].state);
           continue;
@@ -653,16 +683,20 @@ class HbfSearch {
             ++stats_.duplicate_states;
             continue;
           }
+          // A state reached through a non-preferred step stays with the others.
+          const int tier = preferred_path[id] ? succ.tier : 2;
           const std::uint32_t child = add_node(id, std::move(succ), *g);
           if (problem_.goal_holds(nodes_[child].state)) {
             if (refine_node(child)) return finish(Status::Solved, child);
             seen.erase(nodes_[child].state);
             continue;
           }
-          queue.push_back(child);
+          preferred_path.resize(nodes_.size(), 0);
+          preferred_path[child] = tier <= 1;
+          queue_of(tier).push_back(child);
         }
-        if (id == current && ev.can_produce) queue.push_back(current);
-        report_progress(queue.size());
+        if (id == current && ev.can_produce) queue_of(2).push_back(current);  // new samples after the rest
+        report_progress(queues[0].size() + queues[1].size());
       }
       if (!improved) {
         // The plateau is exhausted: the climb committed to a state whose reachable states, with
