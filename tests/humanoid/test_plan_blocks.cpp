@@ -167,6 +167,7 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
   options.geometry.route_shortcuts = 100;
   options.geometry.standing.shortcut_attempts = 40;
   options.geometry.lazy_standing = false;
+  options.geometry.route_straight_first = false;  // and star routes through the centre only
   const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
   INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);
   REQUIRE(out.solved());
@@ -231,7 +232,7 @@ TEST_CASE("blocks: deferred greedy best-first search solves it too", "[humanoid]
   CHECK(report.valid());
 }
 
-// Seed 3's search moves red blocks that no hand needed out of the way. Action elimination
+// Seed 4's search moves red blocks that no hand needed out of the way. Action elimination
 // (humanoid/shorten.hpp, drop_needless_actions) drops such a move, joins the walks around it and
 // replays the rest with every condition tested again, drawing a motion again where one now meets
 // the block that stayed (around the blocks that stay, so it may even get past blue_1's cross):
@@ -245,7 +246,7 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
     return n;
   };
   humanoid::PlannerOptions options;
-  options.seed = 3;  // seed 6 with the search's shortcuts of before 2026-12-23 (100 and 40)
+  options.seed = 4;  // 2 red blocks moved, none needed (seed 3 before star routes went straight first)
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   options.elimination_draws = -1;
   const humanoid::PlanOutcome searched = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);

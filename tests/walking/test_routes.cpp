@@ -320,7 +320,9 @@ TEMPLATE_TEST_CASE("the star roadmap answers from its edges and keeps routes cle
   TestType b;
   furnish(b);
   const WalkingVolume& v = drchubo_volume();
-  RoutePlanner<TestType> planner(b, v, room);
+  RouteParams rp;
+  rp.star_straight_first = false;  // every answer through the star's edges
+  RoutePlanner<TestType> planner(b, v, room, rp);
   Rng rng(5);
   std::vector<Pose2> route;
   const Pose2 centre{1.0, 2.5, 0.0};
@@ -341,6 +343,34 @@ TEMPLATE_TEST_CASE("the star roadmap answers from its edges and keeps routes cle
   CHECK(planner.roadmap_size() == 0);
 }
 
+TEMPLATE_TEST_CASE("the star answers with the straight walk where it is free, and through its edges where not",
+                   "[walking][route]", backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  furnish(b);
+  const WalkingVolume& v = drchubo_volume();
+  RoutePlanner<TestType> planner(b, v, room);
+  REQUIRE(planner.params().star_straight_first);
+  Rng rng(5);
+  std::vector<Pose2> route;
+  const Pose2 centre{1.0, 2.5, 0.0};
+  // Both west of the crate, nothing between them: the straight walk, no star edge planned.
+  const Pose2 a{1.0, 4.2, 0.0}, c{2.5, 4.2, 1.0};
+  auto r = planner.plan_via_star(centre, a, c, StopCondition::after_iterations(20000), rng, route);
+  REQUIRE(r.solved());
+  CHECK(route == std::vector<Pose2>{a, c});
+  CHECK(r.planner_calls == 0);
+  CHECK(planner.roadmap_size() == 0);
+  // Across the crate (x 3.6 to 4.4, y 1.7 to 3.3): through the star, clear of it.
+  const Pose2 west{3.0, 2.5, 0.0}, east{5.0, 2.5, 0.0};
+  REQUIRE(planner.is_valid(west));
+  REQUIRE(planner.is_valid(east));
+  r = planner.plan_via_star(centre, west, east, StopCondition::after_iterations(20000), rng, route);
+  REQUIRE(r.solved());
+  CHECK(route.size() > 2);
+  CHECK(r.planner_calls >= 1);
+  require_route_clear(b, v, room, route);
+}
+
 TEMPLATE_TEST_CASE("a star answer between two stances behind a wall is shortened to the straight walk", "[walking][route]",
                    backends::PrimitiveBackend, backends::FclBackend) {
   TestType b;
@@ -350,6 +380,7 @@ TEMPLATE_TEST_CASE("a star answer between two stances behind a wall is shortened
   b.add_object("wall", col::Box{Vector3(0.2, 3.4, 2.0)}, at(4.0, 1.7, 1.0));
   RouteParams rp;
   rp.shortcut_attempts = 0;
+  rp.star_straight_first = false;  // the star's chain, which shorten() must straighten
   RoutePlanner<TestType> planner(b, drchubo_volume(), room, rp);
   Rng rng(3);
   std::vector<Pose2> route;

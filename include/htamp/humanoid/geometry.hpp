@@ -104,6 +104,7 @@ class HumanoidGeometry {
     rp.turn_step = footsteps_.max_turn;
     rp.shortcut_attempts = params_.route_shortcuts;
     rp.shorten_attempts = std::max<std::size_t>(200, 4 * params_.route_shortcuts);
+    rp.star_straight_first = params_.route_straight_first;
     free_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room, rp);
     field_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.with_fields, volume_, room, rp);
     holding_routes_ = std::make_unique<walking::RoutePlanner<Backend>>(world_.statics, volume_, room, rp);

@@ -38,6 +38,10 @@ struct GeometryParams {
   /// walks are shortened again in full (RouteParams::shorten_attempts, reroute). With 25 here
   /// and 15 standing shortcuts the bundled robots plan up to 43 % faster (docs/humanoid.md).
   std::size_t route_shortcuts = 25;
+  /// A star route between two stances is the straight walk where that is free
+  /// (RouteParams::star_straight_first): most walks within a room need no edge through the star's
+  /// centre, and the search's walks are as short as the final plan's.
+  bool route_straight_first = true;
   /// Seeds tried per grasp target (nearest first). 5, not 10: a target the five nearest seeds
   /// miss is rarely reached by the next five, and a new target is cheaper (bench: blocks, swap
   /// and puzzle at 10 seeds each, docs/humanoid.md).

@@ -50,6 +50,8 @@ struct RouteParams {
   double range = 0.0;         ///< RRT-connect step; 0: 0.2 * the space's maximum extent
   std::size_t shortcut_attempts = 100;  ///< random shortcuts after waypoint reduction; 0: none
   std::size_t shorten_attempts = 100;   ///< the same, in shorten() (a route walked as it is)
+  /// plan_via_star answers with the straight motion between the two poses where it is valid.
+  bool star_straight_first = true;
   /// Grow the checked volume by the motion bound delta (header comment); false: check the nominal
   /// volume at the sampled poses only.
   bool cover_edges = true;
@@ -247,6 +249,14 @@ class RoutePlanner {
     m.path.clear();
     if (m.space.distance(from, to) == 0) {
       m.path.push_back(from);
+    } else if (params_.star_straight_first && m.validator.check_motion(from, to)) {
+      // The straight walk, where it is free, is what the star's chain would be shortened to at
+      // best: no edges through the centre to plan, join, reduce and shortcut.
+      m.path = {from, to};
+      st.status = Status::Solved;
+      st.length = m.space.distance(from, to);
+      route.assign(m.path.begin(), m.path.end());
+      return done(st.status);
     } else {
       const std::vector<Pose2>* e1 = m.star->edge_to(from, stop, rng);
       if (!e1) return done(stop.stopped_status());
