@@ -1,28 +1,10 @@
 #pragma once
 #include <cmath>
-#include <math.h>  // glibc's sincos
 #include <numbers>
 
 namespace htamp {
 
 inline constexpr double pi = std::numbers::pi;
-
-/// The sine and cosine of one angle.
-struct SinCos {
-  double s, c;
-};
-/// Both at once: glibc's sincos shares the argument reduction, and neither the call nor its
-/// result differs from std::sin and std::cos (they were a sixth of a planning run's time).
-inline SinCos sin_cos(double a) noexcept {
-  SinCos r;
-#if defined(__GLIBC__) && defined(_GNU_SOURCE)
-  ::sincos(a, &r.s, &r.c);
-#else
-  r.s = std::sin(a);
-  r.c = std::cos(a);
-#endif
-  return r;
-}
 
 /// Wraps an angle to [-pi, pi).
 inline double wrap_angle(double a) noexcept {

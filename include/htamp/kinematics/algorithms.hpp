@@ -15,7 +15,6 @@
 #include <cmath>
 
 #include "htamp/config.hpp"
-#include "htamp/core/angles.hpp"
 #include "htamp/core/random.hpp"
 #include "htamp/core/types.hpp"
 #include "htamp/kinematics/concepts.hpp"
@@ -38,9 +37,8 @@ inline Quaternion quat_exp(const Vector3& omega) {
   const double th = omega.norm();
   const double h = 0.5 * th;
   // sin(h)/th, with its series near 0 to avoid 0/0.
-  const auto [sh, ch] = sin_cos(h);
-  const double k = th < 1e-8 ? 0.5 - th * th / 48.0 : sh / th;
-  return Quaternion(ch, k * omega.x(), k * omega.y(), k * omega.z());
+  const double k = th < 1e-8 ? 0.5 - th * th / 48.0 : std::sin(h) / th;
+  return Quaternion(std::cos(h), k * omega.x(), k * omega.y(), k * omega.z());
 }
 
 /// Rotation vector of a unit quaternion (shortest: angle in [0, pi]).
@@ -93,7 +91,7 @@ inline void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<
       if (j.axis_index >= 0) {
         // R * Rot(axis_k, x) only mixes the two columns orthogonal to the axis.
         const double a = j.axis_sign * x;
-        const auto [sn, cs] = sin_cos(a);
+        const double cs = std::cos(a), sn = std::sin(a);
         const int k = j.axis_index;
         const int k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
         ColOut(W + 4 * k) = c[k];

@@ -56,8 +56,7 @@ struct AxisLine {
   }
 
   Matrix3 rotation(double theta) const noexcept {
-    const auto [s, c] = sin_cos(theta);
-    return Matrix3::Identity() + s * K + (1.0 - c) * K2;
+    return Matrix3::Identity() + std::sin(theta) * K + (1.0 - std::cos(theta)) * K2;
   }
   /// The rigid motion "rotate by theta about this line".
   Rigid motion(double theta) const noexcept {
