@@ -615,9 +615,9 @@ class HbfSearch {
   // Breadth-first from the current state until a state with a strictly better h is found, then commit
   // to it. Preferred successors (helpful macros and actions) first: states reached by them only are
   // taken before the others, which get every HbfParams::ehc_other_turn_every-th turn (FF prunes
-  // the others; here they wait, so the round stays complete). The round's initial state stays in the queue while its samplers can produce, so a plateau
-  // is left through new samples rather than declared a dead end; an exhausted one hands over to
-  // deferred_best_first.
+  // the others; here they wait, so the round stays complete). The round's initial state stays
+  // queued while its samplers can produce, so a plateau is left through new samples rather than
+  // declared a dead end; an exhausted one hands over to deferred_best_first.
   HbfResult<Value> enforced_hill_climbing() {
     std::uint32_t current = 0;
     std::optional<double> best_h;

@@ -226,8 +226,9 @@ class RoutePlanner {
   }
 
   /// Plans from -> to through the star roadmap centred at `center` (e.g. the start configuration):
-  /// the edges center -> from and center -> to are planned on first use and kept; the chained path
-  /// is then reduced, shortcut and re-checked. A different centre starts a new star.
+  /// the straight motion where it is valid (RouteParams::star_straight_first); else the edges
+  /// center -> from and center -> to are planned on first use and kept, and the chained path is
+  /// reduced, shortcut and re-checked. A different centre starts a new star.
   RouteResult plan_via_star(const Pose2& center, const Pose2& from, const Pose2& to,
                            const StopCondition& stop, Rng& rng, std::vector<Pose2>& route) {
     Impl& m = *impl_;
