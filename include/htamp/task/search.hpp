@@ -628,8 +628,20 @@ class HbfSearch {
       // breadth-first order; queues[1]: the others (a non-preferred step on the way).
       std::array<std::deque<std::uint32_t>, 2> queues;
       queues[0].push_back(current);
-      std::size_t turn = 0;
+      // States whose evaluation ran out of budget before the goal became relaxed-reachable (a
+      // walk to a fresh stance, nothing sampled from it yet): taken again only when the round
+      // holds nothing but its own state, which then takes turns with them. Taking them with the
+      // rest slowed the puzzle's median by half; dropping them left a climb with its start alone.
+      std::deque<std::uint32_t> parked;
+      std::size_t turn = 0, parked_turn = 0;
       auto pop = [&]() -> std::optional<std::uint32_t> {
+        const bool only_current =
+            queues[0].empty() && (queues[1].empty() || (queues[1].size() == 1 && queues[1].front() == current));
+        if (only_current && !parked.empty() && parked_turn++ % 2 == 0) {
+          const std::uint32_t id = parked.front();
+          parked.pop_front();
+          return id;
+        }
         const std::size_t every = params_.ehc_other_turn_every;
         int q = queues[0].empty() ? 1 : 0;
         if (every == 0 || (++turn % every == 0 && !queues[1].empty())) q = queues[1].empty() ? 0 : 1;
@@ -696,6 +708,7 @@ class HbfSearch {
           queue_of(tier).push_back(child);
         }
         if (id == current && ev.can_produce) queue_of(2).push_back(current);  // new samples after the rest
+        else if (ev.h == infinity && ev.can_produce) parked.push_back(id);
         report_progress(queues[0].size() + queues[1].size());
       }
       if (!improved) {
