@@ -637,7 +637,7 @@ class HbfSearch {
       auto pop = [&]() -> std::optional<std::uint32_t> {
         const bool only_current =
             queues[0].empty() && (queues[1].empty() || (queues[1].size() == 1 && queues[1].front() == current));
-        if (only_current && !parked.empty() && parked_turn++ % 2 == 0) {
+        if (only_current && !parked.empty() && (parked_turn++ % 2 == 0 || queues[1].empty())) {
           const std::uint32_t id = parked.front();
           parked.pop_front();
           return id;
