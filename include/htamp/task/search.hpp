@@ -622,25 +622,27 @@ class HbfSearch {
     std::uint32_t current = 0;
     std::optional<double> best_h;
     std::optional<Evaluation> pending;  // the evaluation that made `current` the current state
-    std::vector<char> preferred_path(nodes_.size(), 0);  // per node: reached from the round's state by preferred steps
     while (true) {
-      // queues[0]: the current state and states reached by preferred successors only, in
-      // breadth-first order; queues[1]: the others (a non-preferred step on the way).
+      // queues[0]: states reached from the current one by preferred successors only, in
+      // breadth-first order; queues[1]: the others (a non-preferred step on the way), and the
+      // current state's re-expansions. A state is on a preferred path if it came from queues[0]
+      // or is the current state itself.
       std::array<std::deque<std::uint32_t>, 2> queues;
       queues[0].push_back(current);
       // States whose evaluation ran out of budget before the goal became relaxed-reachable (a
       // walk to a fresh stance, nothing sampled from it yet): taken again only when the round
       // holds nothing but its own state, which then takes turns with them. Taking them with the
       // rest slowed the puzzle's median by half; dropping them left a climb with its start alone.
-      std::deque<std::uint32_t> parked;
+      std::deque<std::pair<std::uint32_t, bool>> parked;  // (state, on a preferred path)
       std::size_t turn = 0, parked_turn = 0;
-      auto pop = [&]() -> std::optional<std::uint32_t> {
+      // The next state and whether it is on a preferred path.
+      auto pop = [&]() -> std::optional<std::pair<std::uint32_t, bool>> {
         const bool only_current =
             queues[0].empty() && (queues[1].empty() || (queues[1].size() == 1 && queues[1].front() == current));
         if (only_current && !parked.empty() && (parked_turn++ % 2 == 0 || queues[1].empty())) {
-          const std::uint32_t id = parked.front();
+          const auto next = parked.front();
           parked.pop_front();
-          return id;
+          return next;
         }
         const std::size_t every = params_.ehc_other_turn_every;
         int q = queues[0].empty() ? 1 : 0;
@@ -648,21 +650,19 @@ class HbfSearch {
         if (queues[q].empty()) return std::nullopt;
         const std::uint32_t id = queues[q].front();
         queues[q].pop_front();
-        return id;
+        return std::pair{id, q == 0 || id == current};
       };
       // Without preferred-first rounds every successor shares one queue (queues[1] stays empty).
       auto queue_of = [&](int tier) -> std::deque<std::uint32_t>& {
         return params_.ehc_other_turn_every == 0 || tier <= 1 ? queues[0] : queues[1];
       };
       std::unordered_set<State, StateHash> seen{nodes_[current].state};  // lookups only
-      preferred_path.resize(nodes_.size(), 0);
-      preferred_path[current] = 1;
       bool improved = false;
       while (!improved) {
         if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
-        const std::optional<std::uint32_t> next = pop();
+        const auto next = pop();
         if (!next) break;
-        const std::uint32_t id = *next;
+        const auto [id, preferred] = *next;
         if (!refine_node(id)) {
           seen.erase(nodes_[id].state);
           continue;
@@ -696,19 +696,17 @@ class HbfSearch {
             continue;
           }
           // A state reached through a non-preferred step stays with the others.
-          const int tier = preferred_path[id] ? succ.tier : 2;
+          const int tier = preferred ? succ.tier : 2;
           const std::uint32_t child = add_node(id, std::move(succ), *g);
           if (problem_.goal_holds(nodes_[child].state)) {
             if (refine_node(child)) return finish(Status::Solved, child);
             seen.erase(nodes_[child].state);
             continue;
           }
-          preferred_path.resize(nodes_.size(), 0);
-          preferred_path[child] = tier <= 1;
           queue_of(tier).push_back(child);
         }
         if (id == current && ev.can_produce) queue_of(2).push_back(current);  // new samples after the rest
-        else if (ev.h == infinity && ev.can_produce) parked.push_back(id);
+        else if (ev.h == infinity && ev.can_produce) parked.emplace_back(id, preferred);
         report_progress(queues[0].size() + queues[1].size());
       }
       if (!improved) {
