@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "htamp/core/angles.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/random.hpp"
@@ -13,6 +16,32 @@ TEST_CASE("wrap_angle maps into [-pi, pi)", "[core]") {
   CHECK(wrap_angle(3 * pi + 0.1) == Approx(-pi + 0.1));
   CHECK(wrap_angle(-3 * pi - 0.1) == Approx(pi - 0.1));
   CHECK(angle_difference(pi - 0.1, -pi + 0.1) == Approx(0.2));
+}
+
+TEST_CASE("sin_cos is within 2.5 ulp of the long-double sine and cosine", "[core]") {
+  // The error in units of the last place of the double nearest the exact value.
+  const auto ulps = [](double got, long double exact) {
+    const double e = static_cast<double>(exact);
+    const double ulp = std::nextafter(std::fabs(e), INFINITY) - std::fabs(e);
+    return static_cast<double>(std::fabs(static_cast<long double>(got) - exact)) / ulp;
+  };
+  double worst = 0;
+  const auto check = [&](double a) {
+    const SinCos r = sin_cos(a);
+    worst = std::max({worst, ulps(r.s, std::sin(static_cast<long double>(a))),
+                      ulps(r.c, std::cos(static_cast<long double>(a)))});
+  };
+  Rng rng(7);
+  for (int i = 0; i < 200000; ++i) check(uniform(rng, -8.0, 8.0));
+  for (int i = 0; i < 20000; ++i) check(uniform(rng, -9.0e4, 9.0e4));
+  for (int k = -64; k <= 64; ++k) check(k * pi / 4);  // the quadrant boundaries
+  CHECK(worst < 2.5);
+  CHECK(sin_cos(0.0).s == 0.0);
+  CHECK(sin_cos(0.0).c == 1.0);
+  // Outside the reduction's range: std::sin and std::cos.
+  CHECK(sin_cos(3.0e7).s == std::sin(3.0e7));
+  CHECK(std::isnan(sin_cos(NAN).s));
+  CHECK(std::isnan(sin_cos(INFINITY).c));
 }
 
 TEST_CASE("Pose2 composes and inverts", "[core]") {

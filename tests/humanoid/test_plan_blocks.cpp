@@ -152,18 +152,18 @@ TEST_CASE("blocks: planned in the primitive backend and in FCL's own narrow phas
   CHECK(fastest_calls.load() == 0);
 }
 
-// Seed 3's search puts blue_2 down and picks it up again with the same grasp, only walking in
+// Seed 12's search puts a blue block down and picks it up again with the same grasp, only walking in
 // between (a loop but for where the robot stands). The planner drops such stretches for one walk
 // (humanoid/shorten.hpp): the plan it returns passes the validator and has no stretch that leaves
 // the world, the hand and the grasp as they were.
 TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp is dropped", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   humanoid::PlannerOptions options;
-  options.seed = 3;
+  options.seed = 12;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   // The search's sampling of before 2026-12-23 (100 shortcuts a route, 40 a standing trajectory,
-  // every standing trajectory planned at once), whose seed 3 makes the loop; with today's 25 and
-  // 15 no seed of blocks 1-40, swap or puzzle 1-10 did.
+  // every standing trajectory planned at once), whose seed 12 makes the loop (1-30 tried); with
+  // today's 25 and 15 no seed of blocks 1-40, swap or puzzle 1-10 did (before sin_cos).
   options.geometry.route_shortcuts = 100;
   options.geometry.standing.shortcut_attempts = 40;
   options.geometry.lazy_standing = false;
@@ -246,7 +246,7 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
     return n;
   };
   humanoid::PlannerOptions options;
-  options.seed = 4;  // 2 red blocks moved, none needed (seed 3 before star routes went straight first)
+  options.seed = 8;  // 2 red blocks moved, none needed (seed 4 before the sine and cosine of core/angles.hpp)
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   options.elimination_draws = -1;
   const humanoid::PlanOutcome searched = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);

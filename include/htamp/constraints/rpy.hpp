@@ -23,8 +23,9 @@ inline constexpr int x = 0, y = 1, z = 2, roll = 3, pitch = 4, yaw = 5;
 
 /// Rz(yaw) * Ry(pitch) * Rx(roll), written out (the IK calls it in its inner loop).
 inline Matrix3 rotation_from_rpy(double roll, double pitch, double yaw) noexcept {
-  const double cr = std::cos(roll), sr = std::sin(roll), cp = std::cos(pitch), sp = std::sin(pitch);
-  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  const auto [sr, cr] = sin_cos(roll);
+  const auto [sp, cp] = sin_cos(pitch);
+  const auto [sy, cy] = sin_cos(yaw);
   Matrix3 R;
   R << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
       sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //

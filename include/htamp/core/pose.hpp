@@ -23,11 +23,11 @@ struct Pose2 {
   }
   /// Composition this * other (other expressed in this pose's frame).
   Pose2 operator*(const Pose2& o) const {
-    const double c = std::cos(yaw), s = std::sin(yaw);
+    const auto [s, c] = sin_cos(yaw);
     return {x + c * o.x - s * o.y, y + s * o.x + c * o.y, wrap_angle(yaw + o.yaw)};
   }
   Pose2 inverse() const {
-    const double c = std::cos(yaw), s = std::sin(yaw);
+    const auto [s, c] = sin_cos(yaw);
     return {-c * x - s * y, s * x - c * y, wrap_angle(-yaw)};
   }
 };

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "htamp/config.hpp"
+#include "htamp/core/angles.hpp"
 #include "htamp/core/random.hpp"
 #include "htamp/core/types.hpp"
 #include "htamp/kinematics/concepts.hpp"
@@ -91,7 +92,7 @@ inline void forward_kinematics(const Model& model, Data& data, const Eigen::Ref<
       if (j.axis_index >= 0) {
         // R * Rot(axis_k, x) only mixes the two columns orthogonal to the axis.
         const double a = j.axis_sign * x;
-        const double cs = std::cos(a), sn = std::sin(a);
+        const auto [sn, cs] = sin_cos(a);
         const int k = j.axis_index;
         const int k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
         ColOut(W + 4 * k) = c[k];

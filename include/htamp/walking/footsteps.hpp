@@ -124,8 +124,10 @@ namespace detail_footsteps {
 // Overlap of two oriented rectangles by the separating-axis test (four axes).
 inline bool rectangles_overlap(const Pose2& a, double ahx, double ahy, const Pose2& b, double bhx,
                                double bhy) {
-  const double ax[2][2] = {{std::cos(a.yaw), std::sin(a.yaw)}, {-std::sin(a.yaw), std::cos(a.yaw)}};
-  const double bx[2][2] = {{std::cos(b.yaw), std::sin(b.yaw)}, {-std::sin(b.yaw), std::cos(b.yaw)}};
+  const auto [sa, ca] = sin_cos(a.yaw);
+  const auto [sb, cb] = sin_cos(b.yaw);
+  const double ax[2][2] = {{ca, sa}, {-sa, ca}};
+  const double bx[2][2] = {{cb, sb}, {-sb, cb}};
   const double d[2] = {b.x - a.x, b.y - a.y};
   const double* axes[4] = {ax[0], ax[1], bx[0], bx[1]};
   for (const double* n : axes) {

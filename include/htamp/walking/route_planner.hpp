@@ -118,7 +118,7 @@ struct Scene {
     return true;
   }
   bool valid(const Pose2& p) const {
-    const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+    const auto [s, c] = sin_cos(p.yaw);
     if (!inside_room(c, s, p, body_corners)) return false;
     if (holding && !inside_room(c, s, p, held_corners)) return false;
     Isometry3 world_T_base;
