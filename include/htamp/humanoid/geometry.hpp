@@ -448,7 +448,7 @@ class HumanoidGeometry {
       m.stance = add_stance(base);
       m.pending = true;
       m.q_target = *q;
-      record_motion(m, with_frames(straight_interpolation(q_walk, *q)), grasp, holding_any);
+      record_motion(m, straight_interpolation(q_walk, *q), grasp, holding_any);
       m.reach_radius += params_.pending_reach_margin;
       ++counters_.standing_deferred;
       m.seconds = seconds_since(t0);
@@ -457,10 +457,9 @@ class HumanoidGeometry {
     }
     if (params_.trace) std::fprintf(stderr, "  standing: %s\n", trajectory.ok() ? "ok" : trajectory.failure.c_str());
     if (!trajectory.ok()) return failed(counters_.standing_failures);
-    std::vector<Waypoint> waypoints = with_frames(trajectory.path);  // one FK pass for both uses
-    if ((pick || place) && !clears_manipulated_object(waypoints, m)) return failed(counters_.standing_failures);
+    if ((pick || place) && !clears_manipulated_object(trajectory.path, m)) return failed(counters_.standing_failures);
     m.stance = add_stance(base);
-    record_motion(m, std::move(waypoints), grasp, holding_any);
+    record_motion(m, std::move(trajectory.path), grasp, holding_any);
     m.seconds = seconds_since(t0);
     rec_.manipulations.push_back(std::move(m));
     return rec_.manipulations.size() - 1;
@@ -486,16 +485,15 @@ class HumanoidGeometry {
     // not) is planned again, with the RRT-connect's next random draws.
     for (int attempt = 0; attempt < params_.refine_attempts && !ok && !ctx.budget.should_stop(); ++attempt) {
       if (holding_any) attach_held(m.grasp);
-      const walking::StandingResult trajectory = standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
+      walking::StandingResult trajectory = standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
       detach_held();
       real.trajectory.clear();
       real.fields_hit.clear();
       ok = trajectory.ok();
       if (!ok) continue;
-      std::vector<Waypoint> waypoints = with_frames(trajectory.path);
       const bool pick_or_place = m.type == Manipulation::Type::Pick || m.type == Manipulation::Type::Place;
-      ok = !pick_or_place || clears_manipulated_object(waypoints, real);
-      if (ok) record_motion(real, std::move(waypoints), m.grasp, holding_any);
+      ok = !pick_or_place || clears_manipulated_object(trajectory.path, real);
+      if (ok) record_motion(real, std::move(trajectory.path), m.grasp, holding_any);
       // The action requires clearance of the objects the stand-in may touch (HumanoidDomain::
       // require_clear): the real motion may touch no other.
       for (std::size_t i = 0; ok && i < object_count(); ++i)
@@ -617,7 +615,7 @@ class HumanoidGeometry {
   bool object_clear_of(const Manipulation& m, const ObjectPose& p) {
     std::optional<collision::HeldObject> held;
     if (m.holding_in || m.holding_out) held = held_object(m.grasp);
-    return humanoid::object_clear_of(sc_, world_, rec_, m, p, held);
+    return humanoid::object_clear_of(sc_, world_, rec_, m, p, held, robot_->model, kin_);
   }
 
   /// Why a search that ran out of time found nothing, as far as the samples tell: the goal parts
@@ -675,11 +673,37 @@ class HumanoidGeometry {
   double manipulation_seconds(const Manipulation& m) const {
     double s = 0;
     for (std::size_t i = 1; i < m.trajectory.size(); ++i)
-      s += motion_seconds(robot_->model, m.trajectory[i - 1].q, m.trajectory[i].q);
+      s += motion_seconds(robot_->model, m.trajectory[i - 1], m.trajectory[i]);
     return 2 * s;
   }
   bool footprint_clear(walking::Foot foot, const Pose2& sole, const std::vector<bool>& fields_on) const {
     return world_.footprint_clear(footsteps_, foot, sole, fields_on);
+  }
+
+  /// The force fields a route's volume passes through, checked at the route planner's resolution
+  /// (a walk's conditions: these must be off).
+  std::vector<std::size_t> fields_crossed(const std::vector<Pose2>& path, bool holding, std::size_t grasp) {
+    const walking::WalkingVolume v = holding ? holding_volume(grasp) : volume_;
+    std::vector<std::size_t> out;
+    const double step = free_routes_->resolution();
+    for (std::size_t f = 0; f < field_count(); ++f) {
+      world_.probe.set_object_enabled(world_.probe_fields[f], true);
+      bool hit = false;
+      for (std::size_t i = 0; i + 1 < path.size() && !hit; ++i) {
+        const Pose2 p = path[i], q = path[i + 1];
+        const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(q.x - p.x, q.y - p.y) / step)) +
+                                      static_cast<int>(std::ceil(std::abs(angle_difference(p.yaw, q.yaw)) / step)));
+        for (int k = 0; k <= n && !hit; ++k) {
+          const double s = static_cast<double>(k) / n;
+          const Pose2 x{p.x + s * (q.x - p.x), p.y + s * (q.y - p.y), wrap_angle(p.yaw + s * angle_difference(p.yaw, q.yaw))};
+          hit = world_.probe.shape_hits_world(v.body.box, walking::WalkingVolume::world_T(x, v.body)) ||
+                (v.held && world_.probe.shape_hits_world(v.held->box, walking::WalkingVolume::world_T(x, *v.held)));
+        }
+      }
+      world_.probe.set_object_enabled(world_.probe_fields[f], false);
+      if (hit) out.push_back(f);
+    }
+    return out;
   }
 
  private:
@@ -783,33 +807,25 @@ class HumanoidGeometry {
   }
 
   /// The configurations of a trajectory with their frames (forward kinematics once per waypoint).
-  std::vector<Waypoint> with_frames(const std::vector<VectorX>& trajectory) {
-    std::vector<Waypoint> out;
-    out.reserve(trajectory.size());
-    for (const VectorX& q : trajectory) {
-      kin::forward_kinematics(robot_->model, kin_, q);
-      out.push_back({q, kin_.world_T_frame});
-    }
-    return out;
-  }
-
-  void record_motion(Manipulation& m, std::vector<Waypoint> trajectory, std::size_t grasp, bool holding) {
+  void record_motion(Manipulation& m, std::vector<VectorX> trajectory, std::size_t grasp, bool holding) {
     Vector3 lo = Vector3::Constant(1e9), hi = Vector3::Constant(-1e9);
     if (holding) world_.probe.attach_object(held_object(grasp));
     std::vector<bool> hit(field_count(), false);
-    for (Waypoint& w : trajectory) {
-      for (const auto& T : w.world_T_frame) {
+    const std::span<const Isometry3> frames(kin_.world_T_frame);
+    for (const VectorX& q : trajectory) {
+      kin::forward_kinematics(robot_->model, kin_, q);
+      for (const auto& T : frames) {
         lo = lo.cwiseMin(T.translation());
         hi = hi.cwiseMax(T.translation());
       }
       for (std::size_t f = 0; f < field_count(); ++f) {
         if (hit[f]) continue;
         world_.probe.set_object_enabled(world_.probe_fields[f], true);
-        hit[f] = world_.probe.robot_hits_world(w.world_T_frame) || (holding && world_.probe.held_hits_world(w.world_T_frame));
+        hit[f] = world_.probe.robot_hits_world(frames) || (holding && world_.probe.held_hits_world(frames));
         world_.probe.set_object_enabled(world_.probe_fields[f], false);
       }
-      m.trajectory.push_back(std::move(w));
     }
+    m.trajectory = std::move(trajectory);
     if (holding) world_.probe.detach_object();
     for (std::size_t f = 0; f < field_count(); ++f)
       if (hit[f]) m.fields_hit.push_back(f);
@@ -828,14 +844,15 @@ class HumanoidGeometry {
   /// pose: every link clears it, the hand excepted only while the palm is within
   /// `contact_reach` of the grasp (the validator's rule, with a 1 cm tighter reach and the
   /// object's full size where the validator shrinks it by 1 mm).
-  bool clears_manipulated_object(const std::vector<Waypoint>& path, const Manipulation& m) {
+  bool clears_manipulated_object(const std::vector<VectorX>& path, const Manipulation& m) {
     const double contact_reach = params_.contact_reach;
     const collision::ObjectId id = world_.probe_objects[m.subject];
     world_.probe.set_object_pose(id, rec_.poses[m.pose].world_T_object);
     world_.probe.set_object_enabled(id, true);
     bool clear = true;
-    for (const Waypoint& w : path) {
-      const std::vector<Isometry3>& frames = w.world_T_frame;
+    const std::vector<Isometry3>& frames = kin_.world_T_frame;
+    for (const VectorX& q : path) {
+      kin::forward_kinematics(robot_->model, kin_, q);
       const bool at_grasp =
           (frames[static_cast<std::size_t>(palm_)].translation() - m.world_T_palm.translation()).norm() <= contact_reach;
       for (const collision::LinkGeometry& l : robot_->geometry.links) {
@@ -923,30 +940,6 @@ class HumanoidGeometry {
     return planner.plan(a, b, stop, rng, path).solved();
   }
 
-  // The force fields a route's volume passes through, checked at the route planner's resolution.
-  std::vector<std::size_t> fields_crossed(const std::vector<Pose2>& path, bool holding, std::size_t grasp) {
-    const walking::WalkingVolume v = holding ? holding_volume(grasp) : volume_;
-    std::vector<std::size_t> out;
-    const double step = free_routes_->resolution();
-    for (std::size_t f = 0; f < field_count(); ++f) {
-      world_.probe.set_object_enabled(world_.probe_fields[f], true);
-      bool hit = false;
-      for (std::size_t i = 0; i + 1 < path.size() && !hit; ++i) {
-        const Pose2 p = path[i], q = path[i + 1];
-        const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(q.x - p.x, q.y - p.y) / step)) +
-                                      static_cast<int>(std::ceil(std::abs(angle_difference(p.yaw, q.yaw)) / step)));
-        for (int k = 0; k <= n && !hit; ++k) {
-          const double s = static_cast<double>(k) / n;
-          const Pose2 x{p.x + s * (q.x - p.x), p.y + s * (q.y - p.y), wrap_angle(p.yaw + s * angle_difference(p.yaw, q.yaw))};
-          hit = world_.probe.shape_hits_world(v.body.box, walking::WalkingVolume::world_T(x, v.body)) ||
-                (v.held && world_.probe.shape_hits_world(v.held->box, walking::WalkingVolume::world_T(x, *v.held)));
-        }
-      }
-      world_.probe.set_object_enabled(world_.probe_fields[f], false);
-      if (hit) out.push_back(f);
-    }
-    return out;
-  }
 
   io::Scenario sc_;
   GeometryParams params_;

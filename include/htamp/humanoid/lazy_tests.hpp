@@ -1,8 +1,8 @@
 #pragma once
 // The lazy collision tests of the humanoid domain (section III): "o_i in collision-free-poses(tau)"
 // asked of a sampled motion only when the search needs it, against the probe world where just the
-// one object asked about is enabled. The motion's frames were recorded when it was sampled, so a
-// test needs no kinematics.
+// one object asked about is enabled. The task layer caches each answer, so a motion's forward
+// kinematics is run again once per object pose asked about, and only up to the first contact.
 
 #include <algorithm>
 #include <optional>
@@ -11,6 +11,7 @@
 #include "htamp/humanoid/records.hpp"
 #include "htamp/humanoid/world.hpp"
 #include "htamp/io/scenario.hpp"
+#include "htamp/kinematics/algorithms.hpp"
 
 namespace htamp::humanoid {
 
@@ -35,7 +36,8 @@ inline bool may_touch(const io::Scenario& sc, const Manipulation& m, std::size_t
 /// the placed object.
 template <collision::collision_backend Backend>
 bool object_clear_of(const io::Scenario& sc, ScenarioWorld<Backend>& world, const Records& rec, const Manipulation& m,
-                     const ObjectPose& p, const std::optional<collision::HeldObject>& held) {
+                     const ObjectPose& p, const std::optional<collision::HeldObject>& held, const kin::Model& model,
+                     kin::Data& data) {
   const io::ObjectSpec& o = sc.objects[p.object];
   if (m.type == Manipulation::Type::Place) {
     const ObjectPose& placed = rec.poses[m.pose];
@@ -51,8 +53,10 @@ bool object_clear_of(const io::Scenario& sc, ScenarioWorld<Backend>& world, cons
   probe.set_object_enabled(id, true);
   if (held) probe.attach_object(*held);
   bool hit = false;
-  for (const Waypoint& w : m.trajectory) {
-    if (probe.robot_hits_world(w.world_T_frame) || (held && probe.held_hits_world(w.world_T_frame))) {
+  const std::span<const Isometry3> frames(data.world_T_frame);
+  for (const VectorX& q : m.trajectory) {
+    kin::forward_kinematics(model, data, q);
+    if (probe.robot_hits_world(frames) || (held && probe.held_hits_world(frames))) {
       hit = true;
       break;
     }

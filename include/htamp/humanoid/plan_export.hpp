@@ -36,12 +36,12 @@ inline io::PoseArray pose_array(const Isometry3& T) {
 }
 
 /// A trajectory as plan-file configurations, forward or reversed.
-inline std::vector<io::BodyConfiguration> body_configurations(const kin::Model& model, const std::vector<Waypoint>& t,
+inline std::vector<io::BodyConfiguration> body_configurations(const kin::Model& model, const std::vector<VectorX>& t,
                                                               bool reversed) {
   std::vector<io::BodyConfiguration> out;
   out.reserve(t.size());
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const VectorX& q = t[reversed ? t.size() - 1 - k : k].q;
+    const VectorX& q = t[reversed ? t.size() - 1 - k : k];
     io::BodyConfiguration c;
     c.base = kin::base_xyz_wxyz(q);
     for (const auto& j : model.joints())

@@ -61,13 +61,6 @@ struct ObjectPose {
   double yaw = 0;
 };
 
-/// A whole-body configuration of the robot and the frame placements it gives (for the lazy
-/// collision tests against objects, which then need no kinematics).
-struct Waypoint {
-  VectorX q;
-  std::vector<Isometry3> world_T_frame;
-};
-
 /// A sampled Pick, Place, PressDown or PressRelease: stance, target configuration and the
 /// standing trajectories. The trajectory is one list, walk-ready -> target; the action walks it
 /// forward (approach) and back (depart).
@@ -79,7 +72,10 @@ struct Manipulation {
   std::size_t grasp = 0;    ///< pick/place only
   std::size_t pose = 0;     ///< pick/place only: the object's pose on its table
   Isometry3 world_T_palm = Isometry3::Identity();
-  std::vector<Waypoint> trajectory;  ///< walk-ready ... target
+  /// Walk-ready ... target, whole-body configurations. Their frame placements are not kept: forward
+  /// kinematics (0.7 us) is cheaper than copying a configuration's 52 frames, and keeping them was
+  /// a quarter of a planning run (perf: allocation, page faults, copies).
+  std::vector<VectorX> trajectory;
   bool holding_in = false, holding_out = false;  ///< whether the object is in the hand on the way in / out
   bool twinned = false;  ///< a place whose reversed motion was recorded as a pick (geometry.hpp)
   std::vector<std::size_t> fields_hit;  ///< force fields this motion passes through (must be disabled)
