@@ -105,12 +105,13 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
   # A run may name its seed and a bound on the search's expansions (scenario:strategy:seed:max).
   # The JVRC-1's puzzle at seed 3 sat on an h_FF plateau after the first block (36890 expansions,
   # 44 s; enforced hill climbing took the walks to every sampled stance before the chain of
-  # relaxed-plan steps that leaves it); with preferred successors first it takes 1177. The
-  # DRC-HUBO's puzzle at seed 69 stayed at its start (every walk from it ended in an unfinished
-  # evaluation, dropped) until EHC parked such states for a round left with its own state alone:
-  # 357 expansions.
+  # relaxed-plan steps that leaves it); with preferred successors first it took 1177, and with
+  # the samples drawn since (no standing shortcuts in the search, sin_cos) 10071 on an h = 5
+  # plateau (6 s): the bound of 15000 still fails the old search. The DRC-HUBO's puzzle at seed 69
+  # stayed at its start (every walk from it ended in an unfinished evaluation, dropped) until EHC
+  # parked such states for a round left with its own state alone: 357 expansions (168 now).
   foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt
-              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star puzzle_jvrc1:star:3:5000 puzzle:star:69:2000)
+              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star puzzle_jvrc1:star:3:15000 puzzle:star:69:2000)
     string(REPLACE ":" ";" parts ${run})
     list(GET parts 0 scenario)
     list(GET parts 1 strategy)

@@ -246,7 +246,7 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
     return n;
   };
   humanoid::PlannerOptions options;
-  options.seed = 8;  // 2 red blocks moved, none needed (seed 4 before the sine and cosine of core/angles.hpp)
+  options.seed = 16;  // 2 red blocks moved (seeds 1-15 of the search as it is now move one)
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   options.elimination_draws = -1;
   const humanoid::PlanOutcome searched = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);

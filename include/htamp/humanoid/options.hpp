@@ -36,7 +36,7 @@ struct GeometryParams {
   /// Random shortcuts of a search route (RouteParams::shortcut_attempts). 25, not 100: a route
   /// of the search decides which fields it crosses and what the walk costs, and the final plan's
   /// walks are shortened again in full (RouteParams::shorten_attempts, reroute). With 25 here
-  /// and 15 standing shortcuts the bundled robots plan up to 43 % faster (docs/humanoid.md).
+  /// and 15 standing shortcuts the bundled robots planned up to 43 % faster (docs/humanoid.md).
   std::size_t route_shortcuts = 25;
   /// A star route between two stances is the straight walk where that is free
   /// (RouteParams::star_straight_first): most walks within a room need no edge through the star's
@@ -56,7 +56,11 @@ struct GeometryParams {
     p.max_joint_step = 0.09;
     p.max_pelvis_step = 0.018;
     p.max_pelvis_turn = 0.018;
-    p.shortcut_attempts = 15;  // not 40: a fifth of the planning time went to standing shortcuts
+    // None (was 15, and 40 before that): the RRT-connect's paths, their waypoints reduced, have
+    // 3.5 waypoints (4.9 drawn) and shortcuts left them at 4.2, for 2.3 ms a trajectory, as much
+    // as the RRT-connect itself (puzzle seed 3, 160 trajectories). Plans are 25 to 38 % faster on
+    // blocks and swap, and their standing motions a few seconds longer (docs/humanoid.md).
+    p.shortcut_attempts = 0;
     return p;
   }();
   double placement_margin = 0.01;          ///< placed footprints keep this inside the table top
