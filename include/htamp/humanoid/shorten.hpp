@@ -77,8 +77,9 @@ std::size_t drop_stance_loops(Geometry& geo, const HumanoidDomain<Geometry>& dom
         const Clock::time_point t0 = Clock::now();
         auto waypoints = geo.plan_route_now(from, to, holding, grasp, domain.fields_on(states[i]), rng, stop);
         if (!waypoints) continue;
+        std::vector<std::size_t> crossed = geo.fields_crossed(*waypoints, holding, grasp);  // its conditions
         auto& routes = geo.records().routes;
-        routes.push_back(Route{from, to, holding, grasp, false, std::move(*waypoints), {}, seconds_since(t0)});
+        routes.push_back(Route{from, to, holding, grasp, false, std::move(*waypoints), std::move(crossed), seconds_since(t0)});
         const Value route = Value::route(routes.size() - 1);
         if (holding)
           walk.push_back({move_holding_template,
@@ -209,8 +210,8 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
     }
     return false;
   };
-  // One walk from where the robot stands to stance `to`, deferred: the planner plans it in the
-  // world of its state when it builds the plan, so a drop that does not replay costs no route.
+  // One walk from where the robot stands to stance `to`, deferred: planned below once the whole
+  // plan replays, so a drop that does not replay costs no route.
   const auto walk_to = [&](std::size_t to) {
     const auto& now = out.states.back();
     const std::size_t from = now[D::r]->id;
@@ -253,6 +254,24 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
     if (!walk_to(to)) return std::nullopt;
   }
   if (!problem.goal_holds(s)) return std::nullopt;
+  // The deferred walks of a plan that replays, planned in the world of their state: where the
+  // dropped presses had switched off a field that stands in the way, the walk has no path and the
+  // drop is refused here (the plan built from it would fail, and with it every other drop).
+  for (std::size_t k = 0; k < out.steps.size(); ++k) {
+    if (!is_walk(out.steps[k].template_id)) continue;
+    const std::size_t id = out.steps[k].args[out.steps[k].template_id == move_holding_template ? 4 : 2].id;
+    const Route r = geo.records().routes[id];
+    if (!r.deferred) continue;
+    auto planned = geo.plan_route_now(r.from, r.to, r.holding, r.grasp, domain.fields_on(out.states[k]), rng, stop);
+    if (!planned) return std::nullopt;
+    // The fields it crosses (off in this state) become its conditions, as for a sampled route:
+    // a later replay reuses the walk only where they are off.
+    std::vector<std::size_t> crossed = geo.fields_crossed(*planned, r.holding, r.grasp);
+    Route& planned_route = geo.records().routes[id];
+    planned_route.waypoints = std::move(*planned);
+    planned_route.fields_crossed = std::move(crossed);
+    planned_route.deferred = false;
+  }
   return out;
 }
 
