@@ -254,15 +254,17 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
     if (!walk_to(to)) return std::nullopt;
   }
   if (!problem.goal_holds(s)) return std::nullopt;
-  // The deferred walks of a plan that replays, planned in the world of their state: where the
-  // dropped presses had switched off a field that stands in the way, the walk has no path and the
-  // drop is refused here (the plan built from it would fail, and with it every other drop).
+  // The deferred walks of a plan that replays, planned in the world of their state where a field
+  // is on: where the dropped presses had left one on in the way, the walk has no path and the drop
+  // is refused here (the plan built from it would fail, and with it every other drop). With every
+  // field off the world is the same in any state, and the walk waits for the plan to be built.
   for (std::size_t k = 0; k < out.steps.size(); ++k) {
     if (!is_walk(out.steps[k].template_id)) continue;
     const std::size_t id = out.steps[k].args[out.steps[k].template_id == move_holding_template ? 4 : 2].id;
     const Route r = geo.records().routes[id];
-    if (!r.deferred) continue;
-    auto planned = geo.plan_route_now(r.from, r.to, r.holding, r.grasp, domain.fields_on(out.states[k]), rng, stop);
+    const std::vector<bool> fields_on = domain.fields_on(out.states[k]);
+    if (!r.deferred || std::none_of(fields_on.begin(), fields_on.end(), [](bool on) { return on; })) continue;
+    auto planned = geo.plan_route_now(r.from, r.to, r.holding, r.grasp, fields_on, rng, stop);
     if (!planned) return std::nullopt;
     // The fields it crosses (off in this state) become its conditions, as for a sampled route:
     // a later replay reuses the walk only where they are off.
