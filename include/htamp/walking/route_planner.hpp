@@ -84,6 +84,10 @@ struct Scene {
   std::array<Vector2, 8> body_corners{}, held_corners{};
   std::vector<collision::ObjectId> ignore;
 
+  // Every corner is within this of the base origin in the plane (body and held object): a pose
+  // this far from each wall needs no corner test.
+  double corner_radius = 0;
+
   static void corners_of(const VolumeShape& s, std::array<Vector2, 8>& out) {
     const Vector3 h = s.box.half_extents();
     for (int i = 0; i < 8; ++i)
@@ -91,6 +95,11 @@ struct Scene {
           (s.base_T_shape * Vector3((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(),
                                     (i & 4 ? 1 : -1) * h.z()))
               .head<2>();
+  }
+  static double radius_of(const std::array<Vector2, 8>& pts) {
+    double r = 0;
+    for (const Vector2& q : pts) r = std::max(r, q.norm());
+    return r;
   }
   double delta = 0;  // growth of every horizontal side (see the header comment)
 
@@ -101,6 +110,7 @@ struct Scene {
     body_shape = body.box;
     base_T_body = body.base_T_shape;
     corners_of(body, body_corners);
+    corner_radius = radius_of(body_corners);
     holding = v.held.has_value();
     if (holding) {
       VolumeShape held = *v.held;  // any rotation: grow every side
@@ -108,6 +118,7 @@ struct Scene {
       held_shape = held.box;
       base_T_held = held.base_T_shape;
       corners_of(held, held_corners);
+      corner_radius = std::max(corner_radius, radius_of(held_corners));
     }
   }
   bool inside_room(double c, double s, const Pose2& p, const std::array<Vector2, 8>& pts) const {
@@ -119,8 +130,13 @@ struct Scene {
   }
   bool valid(const Pose2& p) const {
     const auto [s, c] = sin_cos(p.yaw);
-    if (!inside_room(c, s, p, body_corners)) return false;
-    if (holding && !inside_room(c, s, p, held_corners)) return false;
+    const double r = corner_radius;  // 1e-9 under: a corner exactly on a wall is tested exactly
+    const bool clear_of_walls = p.x - r > room.x_min + 1e-9 && p.x + r < room.x_max - 1e-9 &&
+                                p.y - r > room.y_min + 1e-9 && p.y + r < room.y_max - 1e-9;
+    if (!clear_of_walls) {
+      if (!inside_room(c, s, p, body_corners)) return false;
+      if (holding && !inside_room(c, s, p, held_corners)) return false;
+    }
     Isometry3 world_T_base;
     world_T_base.linear() << c, -s, 0, s, c, 0, 0, 0, 1;
     world_T_base.translation() << p.x, p.y, 0.0;
