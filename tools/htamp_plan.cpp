@@ -9,8 +9,10 @@
 // --save-seeds writes the seeds in use. --optimize S keeps searching for up to S seconds after the
 // first plan for plans that take less time to carry out, and prints each one it finds.
 // --elimination-draws D: how often action elimination draws a motion again (PlannerOptions, -1: off).
-// --lazy-standing off: plan every sampled manipulation's standing trajectory in full at once
-// (GeometryParams::lazy_standing; on by default: blocked straight paths wait for the search).
+// --lazy-standing on: a sampled manipulation whose straight standing path is blocked waits for
+// the search to apply it before its constrained RRT-connect runs (GeometryParams::lazy_standing,
+// off by default). --heuristic: by default h_FF with ehc and red-black with gbfs
+// (humanoid::default_heuristic).
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
 
 #include <charconv>
@@ -42,6 +44,7 @@ struct Args {
   htamp::task::SearchControl search = htamp::humanoid::PlannerOptions{}.hbf.search;
   htamp::task::HeuristicKind heuristic = htamp::humanoid::PlannerOptions{}.hbf.heuristic;
   std::optional<htamp::task::HeuristicKind> alternate = htamp::humanoid::PlannerOptions{}.hbf.alternate_heuristic;
+  bool heuristic_named = false;  // else humanoid::default_heuristic(search)
   std::uint64_t seed = 1;
   double time_limit = 60;
   double optimize = 0;
@@ -83,6 +86,7 @@ Args parse(int argc, char** argv) {
     } else if (arg == "--heuristic") {
       const std::string s = value();
       a.alternate.reset();
+      a.heuristic_named = true;
       if (s == "rb") a.heuristic = htamp::task::HeuristicKind::RedBlack;
       else if (s == "ff") a.heuristic = htamp::task::HeuristicKind::FF;
       else if (s == "ff+rb") a.heuristic = htamp::task::HeuristicKind::FF, a.alternate = htamp::task::HeuristicKind::RedBlack;
@@ -142,6 +146,7 @@ Args parse(int argc, char** argv) {
     }
   }
   if (a.scenario.empty()) usage_error("no scenario file given");
+  if (!a.heuristic_named) a.heuristic = htamp::humanoid::default_heuristic(a.search);
   return a;
 }
 
