@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <span>
 
 #include "htamp/collision/concepts.hpp"
 #include "htamp/humanoid/records.hpp"

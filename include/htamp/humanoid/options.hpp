@@ -143,7 +143,7 @@ struct PlannerOptions {
 /// The heuristic htamp-plan and the benchmarks run each search control with when none is named:
 /// h_FF for enforced hill climbing, red-black (task.md) for the deferred search. h_FF believes a
 /// hand may hold a block and be empty at once, and the deferred search sits on that plateau of
-/// the puzzle (DRC-HUBO, seeds 1-20, 60 s: h_FF 60 % solved, red-black 100 %); EHC's
+/// the puzzle (the bundled humanoid of the paper, seeds 1-20: h_FF 60 % solved, red-black 100 %); EHC's
 /// breadth-first rounds leave it with either, h_FF a little faster (docs/humanoid.md).
 /// PlannerOptions::hbf itself keeps HbfParams' default (h_FF) whatever the search control.
 inline task::HeuristicKind default_heuristic(task::SearchControl search) {
