@@ -806,7 +806,8 @@ class HumanoidGeometry {
     return out;
   }
 
-  /// The configurations of a trajectory with their frames (forward kinematics once per waypoint).
+  /// Makes `trajectory` m's motion: the force fields it passes through and the sphere that holds
+  /// every frame of it (forward kinematics once per configuration; the frames are not kept).
   void record_motion(Manipulation& m, std::vector<VectorX> trajectory, std::size_t grasp, bool holding) {
     Vector3 lo = Vector3::Constant(1e9), hi = Vector3::Constant(-1e9);
     if (holding) world_.probe.attach_object(held_object(grasp));
@@ -939,7 +940,6 @@ class HumanoidGeometry {
     if (holding) planner.set_volume(holding_volume(grasp));
     return planner.plan(a, b, stop, rng, path).solved();
   }
-
 
   io::Scenario sc_;
   GeometryParams params_;

@@ -211,7 +211,8 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
     return false;
   };
   // One walk from where the robot stands to stance `to`, deferred: planned below once the whole
-  // plan replays, so a drop that does not replay costs no route.
+  // plan replays (in a state with a field on) or when the plan is built, so a drop that does not
+  // replay costs no route.
   const auto walk_to = [&](std::size_t to) {
     const auto& now = out.states.back();
     const std::size_t from = now[D::r]->id;
