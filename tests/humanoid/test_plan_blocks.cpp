@@ -163,7 +163,7 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   // The search's sampling of before 2026-12-23 (100 shortcuts a route, 40 a standing trajectory,
   // every standing trajectory planned at once), whose seed 12 makes the loop (1-30 tried); with
-  // today's 25 and 15 no seed of blocks 1-40, swap or puzzle 1-10 did (before sin_cos).
+  // the search's own budgets (then 25 and 15) no seed of blocks 1-40, swap or puzzle 1-10 did.
   options.geometry.route_shortcuts = 100;
   options.geometry.standing.shortcut_attempts = 40;
   options.geometry.lazy_standing = false;

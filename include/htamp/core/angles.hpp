@@ -11,10 +11,10 @@ struct SinCos {
   double s, c;
 };
 
-/// sin(a) and cos(a), within 2.5 ulp (1.8 for |a| < 8), about 3 times faster than std::sin and std::cos together
-/// (8 against 27 ns, bench_kinematics). glibc's versions save and restore the rounding mode on
-/// every call, which was 8 % of a planning run (perf); forward kinematics and the walking-volume
-/// checks call them millions of times. Argument reduction by pi/2 in three parts (Cody and
+/// sin(a) and cos(a), within 2.5 ulp (1.8 for |a| < 8), about 3 times faster than std::sin and
+/// std::cos together (8 against 27 ns over random angles; bench_kinematics fk_ns 846 -> 677).
+/// glibc's versions save and restore the rounding mode on every call, which was 8 % of a planning
+/// run (perf); forward kinematics and the walking-volume checks call them millions of times. Argument reduction by pi/2 in three parts (Cody and
 /// Waite; the parts' products with k are exact for |a| < 1e5), then the Taylor series on
 /// [-pi/4, pi/4], whose first neglected term is below 1e-16. Other arguments go to std::.
 inline SinCos sin_cos(double a) noexcept {

@@ -262,18 +262,17 @@ std::optional<TaskPlan> without(Geometry& geo, const HumanoidDomain<Geometry>& d
   for (std::size_t k = 0; k < out.steps.size(); ++k) {
     if (!is_walk(out.steps[k].template_id)) continue;
     const std::size_t id = out.steps[k].args[out.steps[k].template_id == move_holding_template ? 4 : 2].id;
-    const Route r = geo.records().routes[id];
+    Route& r = geo.records().routes[id];  // a deque: stays valid while the planner appends
+    if (!r.deferred) continue;
     const std::vector<bool> fields_on = domain.fields_on(out.states[k]);
-    if (!r.deferred || std::none_of(fields_on.begin(), fields_on.end(), [](bool on) { return on; })) continue;
+    if (std::none_of(fields_on.begin(), fields_on.end(), [](bool on) { return on; })) continue;
     auto planned = geo.plan_route_now(r.from, r.to, r.holding, r.grasp, fields_on, rng, stop);
     if (!planned) return std::nullopt;
     // The fields it crosses (off in this state) become its conditions, as for a sampled route:
     // a later replay reuses the walk only where they are off.
-    std::vector<std::size_t> crossed = geo.fields_crossed(*planned, r.holding, r.grasp);
-    Route& planned_route = geo.records().routes[id];
-    planned_route.waypoints = std::move(*planned);
-    planned_route.fields_crossed = std::move(crossed);
-    planned_route.deferred = false;
+    r.fields_crossed = geo.fields_crossed(*planned, r.holding, r.grasp);
+    r.waypoints = std::move(*planned);
+    r.deferred = false;
   }
   return out;
 }
