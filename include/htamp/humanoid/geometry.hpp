@@ -28,6 +28,7 @@
 #include "htamp/constraints/tsr_factories.hpp"
 #include "htamp/core/angles.hpp"
 #include "htamp/humanoid/concepts.hpp"
+#include "htamp/humanoid/disc_reach.hpp"
 #include "htamp/humanoid/execution_time.hpp"
 #include "htamp/humanoid/lazy_tests.hpp"
 #include "htamp/humanoid/options.hpp"
@@ -557,6 +558,7 @@ class HumanoidGeometry {
   /// For the deferred strategy: a route planned now, with the fields as they are (`fields_on`).
   std::optional<std::vector<Pose2>> plan_route_now(std::size_t from, std::size_t to, bool holding, std::size_t grasp,
                                                    const std::vector<bool>& fields_on, Rng& rng, const StopCondition& stop) {
+    if (!disc_reach(fields_on).may_connect(rec_.stances[from].base, rec_.stances[to].base)) return std::nullopt;
     std::vector<Pose2> path;
     const bool ok = in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>&) {
       return walk_avoiding_fields(rec_.stances[from].base, rec_.stances[to].base, holding, grasp,
@@ -898,6 +900,19 @@ class HumanoidGeometry {
     return free_routes_->plan(a, b, stop, rng, path).solved();
   }
 
+  // The disc test of the world with `fields_on` (humanoid/disc_reach.hpp), made once per field state.
+  const DiscReach& disc_reach(const std::vector<bool>& fields_on) {
+    auto it = disc_reach_.find(fields_on);
+    if (it != disc_reach_.end()) return it->second;
+    std::vector<io::Rect2> footprints;
+    for (const auto& o : sc_.obstacles) footprints.push_back(io::footprint(o));
+    for (const auto& t : sc_.tables) footprints.push_back(io::footprint(t));
+    for (std::size_t m = 0; m < field_count(); ++m)
+      if (fields_on[m]) footprints.push_back(io::footprint(sc_.force_fields[m]));
+    const double radius = 0.5 * std::min(volume_.body.box.size.x(), volume_.body.box.size.y());
+    return disc_reach_.emplace(fields_on, DiscReach(sc_.room, footprints, radius)).first->second;
+  }
+
   // Runs f(planner) with the fields world as one state has it (`fields_on`) and the route planner of
   // that world for the walk (the held object's volume when holding); then every field is on again
   // and the stars' edges, planned in the other world, are forgotten.
@@ -968,6 +983,7 @@ class HumanoidGeometry {
   std::vector<std::pair<std::size_t, bool>> goal_buttons_, goal_fields_;
   SamplerCounters counters_;
   std::vector<std::vector<int>> edges_;
+  std::map<std::vector<bool>, DiscReach> disc_reach_;  // per field state
   std::set<std::array<std::size_t, 3>> no_way_around_;  // (from, to, grasp): the fields cannot be avoided
   bool fields_set_by_state_ = false;
   bool lazy_allowed_ = true;  ///< false while sample_manipulation_among plans after the search  ///< world_.with_fields holds one state's fields (deferred), not all of them
