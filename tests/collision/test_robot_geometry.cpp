@@ -8,6 +8,7 @@
 #include "htamp/backends/primitive/backend.hpp"
 #include "htamp/collision/robot_geometry.hpp"
 #include "htamp/collision/urdf.hpp"
+#include "htamp/core/random.hpp"
 #include "htamp/kinematics/algorithms.hpp"
 #include "htamp/kinematics/urdf.hpp"
 
@@ -90,4 +91,53 @@ TEST_CASE("robot_geometry_from_urdf: spheres, cylinders, meshes skipped", "[coll
   CHECK(g.allowed.allowed(0, 1));
   CHECK(g.allowed.allowed(1, 2));
   CHECK_FALSE(g.allowed.allowed(0, 2));
+}
+
+// The engine tests the self pairs of a placed robot a link at a time against all later links,
+// into a bit mask (collision/engine.hpp); here every pair is tested on its own, as the definition
+// reads, over random configurations within the joint limits about neutral (many in self-collision,
+// many not).
+TEST_CASE("robot_hits_self agrees with a test of every self pair on its own", "[collision][robot]") {
+  const kin::Model model = kin::load_urdf(drchubo_urdf());
+  RobotGeometry g = load_robot_geometry(drchubo_urdf(), model);
+  kin::Data data(model);
+  kin::forward_kinematics(model, data, kin::neutral(model));
+  allow_pairs_colliding_at(g, data.world_T_frame);
+  backends::FclBackend f;
+  backends::PrimitiveBackend p;
+  f.set_robot_geometry(g);
+  p.set_robot_geometry(g);
+  Rng rng(7);
+  int hits = 0;
+  const int trials = 400;
+  for (int t = 0; t < trials; ++t) {
+    VectorX q = kin::neutral(model);
+    for (Index k = 7; k < model.nq(); ++k) {
+      // About neutral, so that about half the configurations are free of self-collision.
+      const double lo = std::max(model.lower_limits()[k], q[k] - 0.1), hi = std::min(model.upper_limits()[k], q[k] + 0.1);
+      q[k] = uniform(rng, lo, hi);
+    }
+    kin::forward_kinematics(model, data, q);
+    const auto every_pair = [&](const auto& backend) {
+      for (std::size_t i = 0; i < g.links.size(); ++i)
+        for (std::size_t j = i + 1; j < g.links.size(); ++j) {
+          if (g.allowed.allowed(g.links[i].frame, g.links[j].frame)) continue;
+          const auto placed = [&](const LinkGeometry& l) {
+            return place(l.shape, data.world_T_frame[static_cast<std::size_t>(l.frame)] * l.frame_T_shape);
+          };
+          const PlacedShape a = placed(g.links[i]), b = placed(g.links[j]);
+          if (overlaps(a.aabb, b.aabb) && backend.narrowphase().intersect(a, b)) return true;
+        }
+      return false;
+    };
+    const bool expected = every_pair(f);
+    hits += expected ? 1 : 0;
+    INFO("trial " << t);
+    CHECK(f.robot_hits_self(data.world_T_frame) == expected);
+    CHECK(p.robot_hits_self(data.world_T_frame) == every_pair(p));
+    CHECK(collision::robot_in_collision(f, std::span<const Isometry3>(data.world_T_frame)) == expected);  // no world
+  }
+  INFO("configurations in self-collision: " << hits << " of " << trials);
+  CHECK(hits > trials / 10);
+  CHECK(hits < trials - trials / 10);
 }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -92,6 +93,9 @@ class ShapeEngine {
       for (std::size_t j = i + 1; j < links_.size(); ++j)
         if (!g.allowed.allowed(links_[i].frame, links_[j].frame))
           self_pairs_.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+    self_masks_.assign(links_.size() <= detail::PlacedBuffer::capacity ? links_.size() : 0, 0);
+    if (!self_masks_.empty())
+      for (const auto& [i, j] : self_pairs_) self_masks_[i] |= std::uint64_t{1} << j;
     update_held_skip();
   }
   std::size_t link_count() const noexcept { return links_.size(); }
@@ -243,10 +247,34 @@ class ShapeEngine {
     }
     return false;
   }
-  // The self-collision pairs over links already placed (placed[i] is link i).
+  // The self-collision pairs over links already placed (placed[i] is link i), in self_pairs_'
+  // order. The boxes of link i are compared with those of every later link at once, without a
+  // branch, into a bit mask that the pair mask filters: the pair loop's branches on 1144 box
+  // tests (the DRC-HUBO) were 12 % of a puzzle run.
   bool placed_links_hit_each_other(const PlacedShape* placed) const {
-    for (const auto& [i, j] : self_pairs_)
-      if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j])) return true;
+    const std::size_t n = links_.size();
+    if (self_masks_.size() != n) {  // more links than the buffer: unused (placed per pair), kept exact
+      for (const auto& [i, j] : self_pairs_)
+        if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j])) return true;
+      return false;
+    }
+    constexpr std::size_t kMax = detail::PlacedBuffer::capacity;
+    std::array<double, kMax> lx, ly, lz, hx, hy, hz;
+    for (std::size_t i = 0; i < n; ++i) {
+      lx[i] = placed[i].aabb.lo.x(), ly[i] = placed[i].aabb.lo.y(), lz[i] = placed[i].aabb.lo.z();
+      hx[i] = placed[i].aabb.hi.x(), hy[i] = placed[i].aabb.hi.y(), hz[i] = placed[i].aabb.hi.z();
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!self_masks_[i]) continue;
+      std::uint64_t near = 0;
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const bool o = (lx[i] <= hx[j]) & (lx[j] <= hx[i]) & (ly[i] <= hy[j]) & (ly[j] <= hy[i]) & (lz[i] <= hz[j]) &
+                       (lz[j] <= hz[i]);
+        near |= static_cast<std::uint64_t>(o) << j;
+      }
+      for (near &= self_masks_[i]; near; near &= near - 1)
+        if (narrow_.intersect(placed[i], placed[static_cast<std::size_t>(std::countr_zero(near))])) return true;
+    }
     return false;
   }
   static PlacedShape place_link(const Link& l, std::span<const Isometry3> world_T_frame) {
@@ -296,6 +324,7 @@ class ShapeEngine {
   std::vector<Aabb> active_aabb_;
   std::vector<Link> links_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> self_pairs_;
+  std::vector<std::uint64_t> self_masks_;  // per link i (when they fit the buffer): bit j set for each pair (i, j)
   std::size_t frames_needed_ = 0;
   std::optional<HeldObject> held_;
   std::vector<bool> held_skip_;
