@@ -85,7 +85,7 @@ class ShapeEngine {
     for (const LinkGeometry& l : g.links) {
       HTAMP_CHECK(l.frame >= 0, "collision: link geometry '" + l.name + "' has a negative frame");
       HTAMP_CHECK(is_valid(l.shape), "collision: link geometry '" + l.name + "' is invalid");
-      links_.push_back({l.frame, l.shape, l.frame_T_shape});
+      links_.push_back({l.frame, l.shape, l.frame_T_shape, l.frame_T_shape.linear() != Matrix3::Identity()});
       prepare(l.shape);
       frames_needed_ = std::max(frames_needed_, static_cast<std::size_t>(l.frame) + 1);
     }
@@ -236,6 +236,7 @@ class ShapeEngine {
     Index frame;
     Shape shape;
     Isometry3 frame_T_shape;
+    bool rotated = true;  // frame_T_shape has a rotation (the URDF origin's rpy is not zero)
   };
 
   bool placed_hits_world(const PlacedShape& q, std::span<const ObjectId> ignore) const {
@@ -279,8 +280,9 @@ class ShapeEngine {
   }
   static PlacedShape place_link(const Link& l, std::span<const Isometry3> world_T_frame) {
     const Isometry3& T = world_T_frame[static_cast<std::size_t>(l.frame)];
-    return place(l.shape, T.linear() * l.frame_T_shape.linear(),
-                 T * l.frame_T_shape.translation());
+    // Most link boxes sit unrotated on their frame (all 52 of the DRC-HUBO's): no 3x3 product.
+    if (!l.rotated) return place(l.shape, T.linear(), T * l.frame_T_shape.translation());
+    return place(l.shape, T.linear() * l.frame_T_shape.linear(), T * l.frame_T_shape.translation());
   }
   PlacedShape place_held(std::span<const Isometry3> world_T_frame) const {
     const std::size_t f = static_cast<std::size_t>(held_->frame);

@@ -97,15 +97,22 @@ inline int centre_increments(const Pose2& a, const Pose2& b, double forward, dou
     const double hi = wrap_angle(phi - a.yaw), lo = hi - dyaw;
     const double from = std::min(lo, hi), to = std::max(lo, hi);
     double fwd = 0, bwd = 0, side = 0;
-    const auto at = [&](double psi) {
-      const double c = std::cos(psi), s = std::abs(std::sin(psi));
+    const auto at = [&](double c, double s) {
       fwd = std::max(fwd, c);
       bwd = std::max(bwd, -c);
-      side = std::max(side, s);
+      side = std::max(side, std::abs(s));
     };
-    at(from);
-    at(to);
-    for (double m = std::ceil(from / (0.5 * pi)); m * 0.5 * pi < to; m += 1) at(m * 0.5 * pi);
+    const auto at_angle = [&](double psi) {
+      const auto [s, c] = sin_cos(psi);  // glibc's sin and cos were 2 % of a puzzle run here
+      at(c, s);
+    };
+    at_angle(from);
+    at_angle(to);
+    // Multiples of pi/2: their cosine and sine exactly.
+    for (double m = std::ceil(from / (0.5 * pi)); m * 0.5 * pi < to; m += 1) {
+      const int k = static_cast<int>(m) & 3;  // two's complement: -1 & 3 == 3
+      at(k == 0 ? 1.0 : k == 2 ? -1.0 : 0.0, k == 1 ? 1.0 : k == 3 ? -1.0 : 0.0);
+    }
     n = std::max({n, d * fwd / forward, d * bwd / backward, d * side / lateral});
   }
   return std::max(1, static_cast<int>(std::ceil(n - 1e-9)));
