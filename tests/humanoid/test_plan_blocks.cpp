@@ -267,3 +267,24 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
   for (std::size_t i = 1; i < out.plan.actions.size(); ++i)
     CHECK(!(io::route_of(out.plan.actions[i]) && io::route_of(out.plan.actions[i - 1])));
 }
+
+// blue_1 stands in a cross of red blocks 3 cm apart. The search moves a red block out of the way;
+// action elimination then draws the pick again with the red blocks as obstacles, and with the
+// default draws (64) a standing trajectory round them is found: the plan is the fewest actions
+// (Move, then per blue block Pick, MoveHolding, Place, with a Move back between). With 8 draws, as
+// before, seed 1 kept the red block's four actions (12).
+TEST_CASE("blocks: blue_1 is picked out of its cross of red blocks, no red block moved", "[humanoid][plan]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  humanoid::PlannerOptions options;
+  options.seed = 1;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
+  INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);
+  REQUIRE(out.solved());
+  for (const auto& a : out.plan.actions)
+    if (const auto* pick = std::get_if<io::PickAction>(&a)) CHECK(pick->object.rfind("blue", 0) == 0);
+  CHECK(out.plan.actions.size() == 8);
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, out.plan);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
+  CHECK(report.valid());
+}

@@ -135,8 +135,10 @@ struct PlannerOptions {
   double optimize = 0;
   /// Action elimination after the search (drop_needless_actions, humanoid/shorten.hpp): how often
   /// a Pick or Place whose motion meets an object that now stays where it was is drawn again;
-  /// 0: only drops that need no new motion; < 0: no action elimination.
-  int elimination_draws = 8;
+  /// 0: only drops that need no new motion; < 0: no action elimination. 64 (docs/humanoid.md,
+  /// Needless actions): the blocks scenario's blue_1 is then picked out of its cross of red blocks
+  /// on 18 of seeds 1-20 (8 actions), against none with 8 draws.
+  int elimination_draws = 64;
   GeometryParams geometry;
 };
 
