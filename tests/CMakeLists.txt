@@ -109,9 +109,11 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
   # the samples drawn since (no standing shortcuts in the search, sin_cos) 10071 on an h = 5
   # plateau (6 s): the bound of 15000 still fails the old search. The DRC-HUBO's puzzle at seed 69
   # stayed at its start (every walk from it ended in an unfinished evaluation, dropped) until EHC
-  # parked such states for a round left with its own state alone: 357 expansions (168 now).
+  # parked such states for a round left with its own state alone: 357 expansions (168 with the
+  # samples of 2026-12-24 morning; 8961, 3.9 s, with the standing RRT-connect's shorter steps: the
+  # bound of 15000 still fails the search that never left the start).
   foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt
-              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star puzzle_jvrc1:star:3:15000 puzzle:star:69:2000)
+              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star puzzle_jvrc1:star:3:15000 puzzle:star:69:15000)
     string(REPLACE ":" ";" parts ${run})
     list(GET parts 0 scenario)
     list(GET parts 1 strategy)

@@ -166,6 +166,7 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
   // the search's own budgets (then 25 and 15) no seed of blocks 1-40, swap or puzzle 1-10 did.
   options.geometry.route_shortcuts = 100;
   options.geometry.standing.shortcut_attempts = 40;
+  options.geometry.standing.rrt_range = 0.0;  // OMPL's step (before 2026-12-24's 2.0)
   options.geometry.lazy_standing = false;
   options.geometry.route_straight_first = false;  // and star routes through the centre only
   const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);

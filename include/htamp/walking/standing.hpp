@@ -260,7 +260,7 @@ class StandingPlanner {
     plan::RealVectorSpace<> space(lo, hi);
     auto checker = [this](const State& s) { return project_state(s, q_) && valid_projected(q_); };
     plan::DiscreteMotionValidator validator(space, checker, params_.max_joint_step);
-    plan::RrtConnect<plan::RealVectorSpace<>, decltype(validator)> rrt(space, validator);
+    plan::RrtConnect<plan::RealVectorSpace<>, decltype(validator)> rrt(space, validator, plan::RrtConnectParams{params_.rrt_range});
     const StopCondition budget = StopCondition(stop).set_max_iterations(
         std::min(stop.max_iterations(), params_.rrt_iterations));
     const auto states = rrt.plan(sa_, sb_, budget, rng);
