@@ -111,9 +111,12 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
   # stayed at its start (every walk from it ended in an unfinished evaluation, dropped) until EHC
   # parked such states for a round left with its own state alone: 357 expansions (168 with the
   # samples of 2026-12-24 morning; 8961, 3.9 s, with the standing RRT-connect's shorter steps: the
-  # bound of 15000 still fails the search that never left the start).
+  # bound of 15000 still fails the search that never left the start). Seed 89 sat on a plateau
+  # that new samples never left (12932 expansions in 20 s) until a round of 2000 expansions without
+  # a better h hands over to the deferred search (HbfParams::ehc_stall_expansions): 2420, 3.1 s.
   foreach(run blocks:star blocks:rrt blocks:deferred swap:star swap:rrt puzzle:star puzzle:rrt
-              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star puzzle_jvrc1:star:3:15000 puzzle:star:69:15000)
+              blocks_jvrc1:star swap_jvrc1:star puzzle_jvrc1:star puzzle_jvrc1:star:3:15000 puzzle:star:69:15000
+              puzzle:star:89:5000)
     string(REPLACE ":" ";" parts ${run})
     list(GET parts 0 scenario)
     list(GET parts 1 strategy)

@@ -125,3 +125,31 @@ TEST_CASE("Red-black beside h_FF: the deferred search with both heuristics takin
     CHECK(r.plan.size() == detour_plan.size());
   }
 }
+
+TEST_CASE("Enforced hill climbing hands a stalled round to the deferred search, with its fallback heuristic",
+          "[task][hbf]") {
+  const W w;
+  // h_FF's climb on the detour world sits on a plateau (the previous test: its samplers run dry
+  // and it falls back). A stall limit of one expansion hands over at once: counted as a stall,
+  // solved by the deferred search with red-black, the same 9-action plan as that search alone.
+  HbfParams params;
+  params.search = SearchControl::EnforcedHillClimbing;
+  params.heuristic = HeuristicKind::FF;
+  params.ehc_stall_expansions = 1;
+  params.ehc_fallback_heuristic = HeuristicKind::RedBlack;
+  htamp::Rng rng(1);
+  const auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
+  REQUIRE(r.solved());
+  const auto replay = replay_plan(w, r.plan);
+  CHECK(replay.valid);
+  CHECK(replay.reaches_goal);
+  CHECK(r.stats.stalls == 1);
+  CHECK(r.stats.fallbacks == 1);
+  CHECK(r.plan.size() == detour_plan.size());
+  // Without the limit the climb keeps to its own rounds: no stall.
+  params.ehc_stall_expansions = 0;
+  htamp::Rng rng2(1);
+  const auto climb = plan_hbf(w, params, rng2, htamp::StopCondition::after_iterations(5000));
+  REQUIRE(climb.solved());
+  CHECK(climb.stats.stalls == 0);
+}

@@ -121,9 +121,14 @@ struct PlannerOptions {
   /// puzzle the delete relaxation (a hand both holding and empty) leaves GBFS on a plateau of
   /// ever new sampled states with h < the true next step's, while EHC's breadth-first escape
   /// finds the detour over the middle table (docs/humanoid.md has the figures).
+  /// A climb whose round expands `ehc_stall_expansions` states without a better h hands over to
+  /// the deferred search with red-black (docs/humanoid.md, Search control: a plateau that new
+  /// samples never leave held seed 89 of the DRC-HUBO's puzzle to the limit).
   task::HbfParams hbf = [] {
     task::HbfParams p;
     p.search = task::SearchControl::EnforcedHillClimbing;
+    p.ehc_stall_expansions = 2000;
+    p.ehc_fallback_heuristic = task::HeuristicKind::RedBlack;
     return p;
   }();
   const std::atomic<bool>* cancel = nullptr;  ///< set from another thread to stop

@@ -61,6 +61,14 @@ struct HbfParams {
   /// mostly a chain of relaxed-plan steps, each state's own, a few levels deep; taken level by
   /// level among all successors it is reached only after every walk to every sampled stance.
   std::size_t ehc_other_turn_every = 4;
+  /// Enforced hill climbing: a round that has expanded this many states without finding a better
+  /// h hands over to deferred best-first search from the start, over the same graph (0: never).
+  /// A round ends on its own only when its samplers run dry, which a sampler of poses in a region
+  /// never does, so without this a climb stuck on a plateau runs to the time limit.
+  std::size_t ehc_stall_expansions = 0;
+  /// The heuristic of that hand-over (and of the hand-over of an exhausted plateau); unset: the
+  /// climb's own.
+  std::optional<HeuristicKind> ehc_fallback_heuristic;
   /// Deferred search: an open list of the preferred successors (helpful macros and actions) beside
   /// the one of all, taking turns, and this many extra turns for it whenever h improves.
   bool preferred_list = true;
@@ -88,7 +96,8 @@ struct HbfStats {
   std::size_t expansions = 0;    ///< states popped and evaluated (re-expansions included)
   std::size_t evaluations = 0;
   std::size_t reexpansions = 0;
-  std::size_t fallbacks = 0;     ///< enforced hill climbing: plateaus exhausted, finished by deferred GBFS
+  std::size_t fallbacks = 0;     ///< enforced hill climbing: plateaus exhausted or stalled, finished by deferred GBFS
+  std::size_t stalls = 0;        ///< of those, rounds that reached HbfParams::ehc_stall_expansions
   std::size_t generated = 0;     ///< new search states
   std::size_t duplicate_states = 0;
   std::size_t macros = 0;        ///< helpful macros proposed
@@ -165,7 +174,8 @@ class HbfSearch {
   using Value = typename D::Value;
 
   HbfSearch(const D& d, const HbfParams& params, Rng& rng, const StopCondition& stop, HbfProgressCallback cb)
-      : problem_(d), graph_(problem_), params_(params), rng_(rng), stop_(stop), progress_(std::move(cb)) {}
+      : problem_(d), graph_(problem_), params_(params), heuristic_(params.heuristic), rng_(rng), stop_(stop),
+        progress_(std::move(cb)) {}
 
   HbfResult<Value> run() {
     nodes_.push_back({problem_.initial_state(), no_id, {}, 0, 0.0});
@@ -298,7 +308,7 @@ class HbfSearch {
   // --- HBF step 2: relaxed forward reachability and the heuristic --------------------------------
   RelaxedResult relax(const State& s) {
     const auto t0 = Clock::now();
-    RelaxedResult r = relaxed_reachability(graph_, problem_, s, params_.heuristic, &stop_);
+    RelaxedResult r = relaxed_reachability(graph_, problem_, s, heuristic_, &stop_);
     stats_.heuristic_seconds += seconds_since(t0);
     return r;
   }
@@ -308,7 +318,7 @@ class HbfSearch {
     ++stats_.evaluations;
     RelaxedResult r = grow_backward_graph(s, previous_expansions);
     if (params_.refine_relaxed_plan) refine_relaxed_plan(s, r);
-    if ((params_.heuristic == HeuristicKind::RedBlack || params_.alternate_heuristic == HeuristicKind::RedBlack) &&
+    if ((heuristic_ == HeuristicKind::RedBlack || params_.alternate_heuristic == HeuristicKind::RedBlack) &&
         r.goal_reachable) {
       const auto t0 = Clock::now();
       r.h_rb = red_black_value(graph_, problem_, s, r);
@@ -317,7 +327,7 @@ class HbfSearch {
     const std::size_t this_evaluation = stats_.evaluations;
     sampled_in_.resize(graph_.actions().size(), this_evaluation);  // the actions just sampled
     Evaluation ev;
-    ev.h = r.goal_reachable ? r.value(params_.heuristic) : infinity;
+    ev.h = r.goal_reachable ? r.value(heuristic_) : infinity;
     if (params_.alternate_heuristic) ev.h2 = r.goal_reachable ? r.value(*params_.alternate_heuristic) : infinity;
     ev.can_produce = graph_.can_produce(s);
     const auto& actions = graph_.actions();
@@ -658,8 +668,13 @@ class HbfSearch {
       };
       std::unordered_set<State, StateHash> seen{nodes_[current].state};  // lookups only
       bool improved = false;
+      const std::size_t round_start = stats_.expansions;
       while (!improved) {
         if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
+        if (params_.ehc_stall_expansions > 0 && stats_.expansions - round_start >= params_.ehc_stall_expansions) {
+          ++stats_.stalls;
+          break;  // handed over below, as an exhausted plateau is
+        }
         const auto next = pop();
         if (!next) break;
         const auto [id, preferred] = *next;
@@ -710,11 +725,12 @@ class HbfSearch {
         report_progress(queues[0].size() + queues[1].size());
       }
       if (!improved) {
-        // The plateau is exhausted: the climb committed to a state whose reachable states, with
-        // every sampler that could serve them run dry, hold nothing better. That proves nothing
-        // about the problem, so finish with the complete search from the start (as FF does),
-        // over the same graph.
+        // The plateau is exhausted (the climb committed to a state whose reachable states, with
+        // every sampler that could serve them run dry, hold nothing better) or the round stalled
+        // (HbfParams::ehc_stall_expansions). That proves nothing about the problem, so finish
+        // with the complete search from the start (as FF does), over the same graph.
         ++stats_.fallbacks;
+        if (params_.ehc_fallback_heuristic) heuristic_ = *params_.ehc_fallback_heuristic;
         return deferred_best_first();
       }
     }
@@ -782,6 +798,7 @@ class HbfSearch {
   Problem<D> problem_;
   ReachabilityGraph<D> graph_;
   const HbfParams& params_;
+  HeuristicKind heuristic_;  // params_.heuristic, until enforced hill climbing hands over
   Rng& rng_;
   const StopCondition& stop_;
   HbfProgressCallback progress_;
