@@ -251,7 +251,7 @@ class ShapeEngine {
   // The self-collision pairs over links already placed (placed[i] is link i), in self_pairs_'
   // order. The boxes of link i are compared with those of every later link at once, without a
   // branch, into a bit mask that the pair mask filters: the pair loop's branches on 1144 box
-  // tests (the DRC-HUBO) were 12 % of a puzzle run.
+  // tests (52 links) were 12 % of a puzzle run (docs/humanoid.md).
   bool placed_links_hit_each_other(const PlacedShape* placed) const {
     const std::size_t n = links_.size();
     if (self_masks_.size() != n) {  // more links than the buffer: unused (placed per pair), kept exact
@@ -280,7 +280,7 @@ class ShapeEngine {
   }
   static PlacedShape place_link(const Link& l, std::span<const Isometry3> world_T_frame) {
     const Isometry3& T = world_T_frame[static_cast<std::size_t>(l.frame)];
-    // Most link boxes sit unrotated on their frame (all 52 of the DRC-HUBO's): no 3x3 product.
+    // Most link boxes sit unrotated on their frame (URDF rpy 0 0 0): no 3x3 product.
     if (!l.rotated) return place(l.shape, T.linear(), T * l.frame_T_shape.translation());
     return place(l.shape, T.linear() * l.frame_T_shape.linear(), T * l.frame_T_shape.translation());
   }

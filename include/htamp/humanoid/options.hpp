@@ -123,7 +123,7 @@ struct PlannerOptions {
   /// finds the detour over the middle table (docs/humanoid.md has the figures).
   /// A climb whose round expands `ehc_stall_expansions` states without a better h hands over to
   /// the deferred search with red-black (docs/humanoid.md, Search control: a plateau that new
-  /// samples never leave held seed 89 of the DRC-HUBO's puzzle to the limit).
+  /// samples never leave held a puzzle seed to the time limit).
   task::HbfParams hbf = [] {
     task::HbfParams p;
     p.search = task::SearchControl::EnforcedHillClimbing;

@@ -22,8 +22,8 @@ struct StandingParams {
   bool use_rrt = true;
   std::size_t rrt_iterations = 1500;
   /// Longest EXTEND step of the RRT-connect, in planning coordinates (rad, the pelvis scaled). 0:
-  /// OMPL's default, 0.2 times the diagonal of the sampling box (4.2 for a DRC-HUBO arm motion,
-  /// 2.9 for the JVRC-1's). Shorter steps reach round the table edge sooner (docs/walking.md).
+  /// OMPL's default, 0.2 times the diagonal of the sampling box (4.2 and 2.9 for the bundled
+  /// robots' arm motions). Shorter steps reach round the table edge sooner (docs/walking.md).
   double rrt_range = 2.0;
   double pelvis_xy_box = 0.08;    ///< [m] pelvis sampling box about the endpoints' pelvis
   double pelvis_z_down = 0.10, pelvis_z_up = 0.03;  ///< [m]
