@@ -252,13 +252,10 @@ class ShapeEngine {
   // order. The boxes of link i are compared with those of every later link at once, without a
   // branch, into a bit mask that the pair mask filters: the pair loop's branches on 1144 box
   // tests (52 links) were 12 % of a puzzle run (docs/humanoid.md).
+  // Called only for robots that fit the stack buffer (robot_hits_self, robot_in_collision), for
+  // which set_robot_geometry made one mask per link.
   bool placed_links_hit_each_other(const PlacedShape* placed) const {
     const std::size_t n = links_.size();
-    if (self_masks_.size() != n) {  // more links than the buffer: unused (placed per pair), kept exact
-      for (const auto& [i, j] : self_pairs_)
-        if (overlaps(placed[i].aabb, placed[j].aabb) && narrow_.intersect(placed[i], placed[j])) return true;
-      return false;
-    }
     constexpr std::size_t kMax = detail::PlacedBuffer::capacity;
     std::array<double, kMax> lx, ly, lz, hx, hy, hz;
     for (std::size_t i = 0; i < n; ++i) {
