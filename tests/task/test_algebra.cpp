@@ -187,3 +187,68 @@ TEST_CASE("relaxed reachability polls the stop condition: a cancel ends a long p
   CHECK(cut.interrupted);
   CHECK_FALSE(cut.goal_reachable);
 }
+
+TEST_CASE("the graph's flat view matches its actions, and a reused workspace gives a fresh pass's answer",
+          "[task][heuristic]") {
+  using W = toy::BlocksWorld;
+  const W w = W::reverse_tower(4);
+  Problem<W> p(w);
+  ReachabilityGraph<W> g(p);
+  RelaxedWorkspace ws;
+  const State s = p.initial_state();
+  auto same = [](const RelaxedResult& a, const RelaxedResult& b) {
+    return a.goal_reachable == b.goal_reachable && a.goal_cost == b.goal_cost && a.h_ff == b.h_ff &&
+           a.relaxed_plan == b.relaxed_plan && a.applicable == b.applicable && a.cond_reached == b.cond_reached &&
+           a.cond_cost == b.cond_cost;
+  };
+  std::size_t passes = 0, reachable = 0;
+  for (int i = 0; i < 4; ++i) {
+    g.add_action(p.instantiate({W::pickup, {i}}));
+    g.add_action(p.instantiate({W::putdown, {i}}));
+    for (int j = 0; j < 4; ++j)
+      if (i != j) {
+        g.add_action(p.instantiate({W::unstack, {i, j}}));
+        g.add_action(p.instantiate({W::stack, {j, i}}));
+      }
+    // The graph grew between passes: the workspace's vectors must not carry the last pass over.
+    for (HeuristicKind k : {HeuristicKind::FF, HeuristicKind::Max}) {
+      const RelaxedResult fresh = relaxed_reachability(g, p, s, k);
+      CHECK(same(relaxed_reachability(g, p, s, k, nullptr, &ws), fresh));
+      ++passes;
+      reachable += fresh.goal_reachable;
+    }
+  }
+  CHECK(passes == 8);
+  CHECK(reachable >= 2);  // the last passes reach the goal: the relaxed plans were compared too
+
+  const auto& acts = g.actions();
+  std::size_t first_effect_entries = 0;
+  for (std::uint32_t f = 0; f < g.facts().size(); ++f) first_effect_entries += g.first_effect_of(f).size();
+  std::size_t with_effects = 0;
+  for (ActionId a = 0; a < acts.size(); ++a) {
+    const auto flat = g.flat_conditions(a);
+    CHECK(std::vector<CondId>(flat.begin(), flat.end()) == g.action_conditions(a));
+    const auto eff = g.effect_facts(a);
+    REQUIRE(eff.size() == acts[a].eff.size());
+    for (std::size_t k = 0; k < eff.size(); ++k) {
+      CHECK(g.facts()[eff[k]].var == acts[a].eff[k].var);
+      CHECK(g.facts()[eff[k]].value == acts[a].eff[k].value);
+      CHECK(g.find_fact(acts[a].eff[k].var, acts[a].eff[k].value) == eff[k]);
+    }
+    if (!eff.empty()) {
+      ++with_effects;
+      const auto& firsts = g.first_effect_of(eff[0]);
+      CHECK(std::find(firsts.begin(), firsts.end(), a) != firsts.end());
+    }
+    CHECK(g.cost(a) == acts[a].cost);
+  }
+  CHECK(first_effect_entries == with_effects);  // each action under its first effect, once
+  // Each equality condition is a fact that knows it.
+  for (CondId c = 0; c < g.conditions().size(); ++c) {
+    const Condition& cd = g.conditions()[c];
+    if (cd.is_test()) continue;
+    const std::uint32_t f = g.find_fact(cd.var, cd.value);
+    REQUIRE(f != no_id);
+    CHECK(g.facts()[f].equality == c);
+  }
+}

@@ -153,3 +153,24 @@ TEST_CASE("Enforced hill climbing hands a stalled round to the deferred search, 
   REQUIRE(climb.solved());
   CHECK(climb.stats.stalls == 0);
 }
+
+TEST_CASE("Red-black: the graph lists exactly the actions that assign a black variable, by id",
+          "[task][heuristic][redblack]") {
+  const W w;
+  Problem<W> p(w);
+  ReachabilityGraph<W> g(p);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      if (a != b && (a == 1 || b == 1)) g.add_action(p.instantiate({W::move, {a, b}}));
+  for (int l = 0; l < 3; ++l) g.add_action(p.instantiate({W::pick, {l}}));
+  for (int v = 0; v < 2; ++v) g.add_action(p.instantiate({W::press, {v}}));
+  std::vector<ActionId> expected;
+  for (ActionId a = 0; a < g.actions().size(); ++a)
+    for (const auto& e : g.actions()[a].eff)
+      if (p.black_variables()[e.var]) {
+        expected.push_back(a);
+        break;
+      }
+  CHECK(g.black_changers() == expected);
+  CHECK(expected.size() == 5);  // the picks (the hand) and the presses (the switch); no walk
+}

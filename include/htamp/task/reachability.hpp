@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <queue>
+#include <span>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -78,14 +79,41 @@ class ReachabilityGraph {
   std::uint32_t depth(CondId c) const { return depth_[c]; }
   const std::vector<CondId>& tests_on(VarId x) const {
     static const std::vector<CondId> empty;
-    const auto it = tests_on_var_.find(x);
-    return it == tests_on_var_.end() ? empty : it->second;
+    return x < tests_on_var_.size() ? tests_on_var_[x] : empty;
   }
   /// The equality condition `x == v`, if it is in the graph.
   CondId find_equality(VarId x, ValueId v) const {
     const auto it = eq_index_.find(key(x, v));
     return it == eq_index_.end() ? no_id : it->second;
   }
+  /// The relaxation's flat view (relaxed_reachability), kept as the graph grows: the facts
+  /// `var = value` that an action assigns or an equality condition names, numbered, each with its
+  /// equality condition; each action's conditions, effect facts and cost in flat arrays. A pass
+  /// over ten thousand actions then reads contiguous memory and hashes only the state's values.
+  struct Fact {
+    VarId var;
+    ValueId value;
+    CondId equality;  ///< the condition `var == value`, or no_id
+  };
+  const std::vector<Fact>& facts() const noexcept { return facts_; }
+  /// The fact `x = v`, or no_id when no action assigns it and no condition names it.
+  std::uint32_t find_fact(VarId x, ValueId v) const {
+    const auto it = fact_index_.find(key(x, v));
+    return it == fact_index_.end() ? no_id : it->second;
+  }
+  std::span<const CondId> flat_conditions(ActionId a) const {
+    return {con_flat_.data() + con_begin_[a], con_begin_[a + 1] - con_begin_[a]};
+  }
+  std::span<const std::uint32_t> effect_facts(ActionId a) const {
+    return {eff_flat_.data() + eff_begin_[a], eff_begin_[a + 1] - eff_begin_[a]};
+  }
+  double cost(ActionId a) const { return cost_[a]; }
+  /// The actions whose first effect is fact f, by id (red_black_value's substitutes).
+  const std::vector<ActionId>& first_effect_of(std::uint32_t f) const { return by_first_effect_[f]; }
+  /// The actions that assign a black variable (Problem::black_variables()), by id: the only ones
+  /// a red-black repair takes.
+  const std::vector<ActionId>& black_changers() const noexcept { return black_changers_; }
+
   /// Refinement (domain requirement 11): whether action a was refined, whether that changed it,
   /// and whether it turned out infeasible. A dead action is applicable in no state and reached in
   /// no relaxation.
@@ -109,8 +137,13 @@ class ReachabilityGraph {
     consumers_.emplace_back();
     depth_.push_back(no_id);
     conditioned_on_.push_back(problem_->domain().conditioned_on(problem_->spec(c)));
-    if (c.is_test()) tests_on_var_[c.var].push_back(id);
-    else eq_index_.emplace(key(c.var, c.value), id);
+    if (c.is_test()) {
+      if (tests_on_var_.size() <= c.var) tests_on_var_.resize(c.var + 1);
+      tests_on_var_[c.var].push_back(id);
+    } else {
+      eq_index_.emplace(key(c.var, c.value), id);
+      facts_[intern_fact(c.var, c.value)].equality = id;
+    }
     return id;
   }
 
@@ -131,6 +164,17 @@ class ReachabilityGraph {
       consumers_[c].push_back(id);
       depth_[c] = std::min(depth_[c], depth + 1);
     }
+    con_flat_.insert(con_flat_.end(), cons.begin(), cons.end());
+    con_begin_.push_back(static_cast<std::uint32_t>(con_flat_.size()));
+    bool changes_black = false;
+    for (const Assignment& e : a.eff) {
+      eff_flat_.push_back(intern_fact(e.var, e.value));
+      changes_black = changes_black || problem_->black_variables()[e.var];
+    }
+    if (!a.eff.empty()) by_first_effect_[eff_flat_[eff_begin_.back()]].push_back(id);
+    if (changes_black) black_changers_.push_back(id);
+    eff_begin_.push_back(static_cast<std::uint32_t>(eff_flat_.size()));
+    cost_.push_back(a.cost);
     action_cons_.push_back(std::move(cons));
     actions_.push_back(std::move(a));
     return {id, true};
@@ -218,6 +262,11 @@ class ReachabilityGraph {
     std::string label;
   };
   static std::uint64_t key(VarId x, ValueId v) { return (static_cast<std::uint64_t>(x) << 32) | v; }
+  std::uint32_t intern_fact(VarId x, ValueId v) {
+    auto [it, inserted] = fact_index_.emplace(key(x, v), static_cast<std::uint32_t>(facts_.size()));
+    if (inserted) facts_.push_back({x, v, find_equality(x, v)}), by_first_effect_.emplace_back();
+    return it->second;
+  }
 
   Problem<D>* problem_;
   std::vector<Condition> conds_;
@@ -226,7 +275,14 @@ class ReachabilityGraph {
   std::vector<std::vector<ActionId>> consumers_;
   std::vector<std::uint32_t> depth_;
   std::unordered_map<std::uint64_t, CondId> eq_index_;       // lookups only
-  std::map<VarId, std::vector<CondId>> tests_on_var_;
+  std::vector<std::vector<CondId>> tests_on_var_;  // by variable
+  std::vector<Fact> facts_;
+  std::unordered_map<std::uint64_t, std::uint32_t> fact_index_;  // lookups only
+  std::vector<CondId> con_flat_;
+  std::vector<std::uint32_t> con_begin_{0}, eff_begin_{0}, eff_flat_;
+  std::vector<double> cost_;
+  std::vector<std::vector<ActionId>> by_first_effect_;  // by fact
+  std::vector<ActionId> black_changers_;
   std::vector<ActionInstance> actions_;
   std::vector<char> refined_;  // per action: 0 not refined, else 1 + its Refinement (requirement 11)
   std::vector<std::vector<CondId>> action_cons_;
@@ -310,13 +366,7 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
     }
   };
   // The actions that change a black variable: the only ones a repair needs.
-  std::vector<ActionId> changers;
-  for (ActionId a = 0; a < actions.size(); ++a)
-    for (const auto& e : actions[a].eff)
-      if (black[e.var] && !g.dead(a)) {
-        changers.push_back(a);
-        break;
-      }
+  const std::vector<ActionId>& changers = g.black_changers();
 
   // Dijkstra over black assignments (the black variables' values, in black_vars order) from
   // `current` to one where every condition of `need` holds. Returns the repair's cost, or infinity.
@@ -367,6 +417,7 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
       if (nodes.size() >= max_nodes) continue;
       const Key here = nodes[n].key;
       for (ActionId a : changers) {
+        if (g.dead(a)) continue;
         double extra = 0;
         bool ok = true;
         for (CondId c : g.action_conditions(a)) {
@@ -431,18 +482,13 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
   // A substitute for relaxed-plan action a whose black conditions fail: an action with the same
   // effects whose conditions hold as things are (carry the block where the relaxed plan walked
   // with an empty hand, which h_add preferred because the hand was also empty).
-  std::unordered_map<std::uint64_t, std::vector<ActionId>> by_first_effect;  // lookups only
   auto substitute = [&](ActionId a) -> ActionId {
     if (actions[a].eff.empty()) return no_id;
-    if (by_first_effect.empty())
-      for (ActionId b = 0; b < actions.size(); ++b)
-        if (!actions[b].eff.empty() && !g.dead(b))
-          by_first_effect[(static_cast<std::uint64_t>(actions[b].eff[0].var) << 32) | actions[b].eff[0].value].push_back(b);
-    const auto& e0 = actions[a].eff[0];
-    const auto it = by_first_effect.find((static_cast<std::uint64_t>(e0.var) << 32) | e0.value);
     ActionId best = no_id;
-    for (ActionId b : it->second) {
-      if (b == a || actions[b].eff != actions[a].eff || (best != no_id && actions[b].cost >= actions[best].cost)) continue;
+    for (ActionId b : g.first_effect_of(g.effect_facts(a)[0])) {
+      if (b == a || g.dead(b) || actions[b].eff != actions[a].eff ||
+          (best != no_id && actions[b].cost >= actions[best].cost))
+        continue;
       bool ok = true;
       for (CondId c : g.action_conditions(b)) {
         const Condition& cd = conds[c];
@@ -465,6 +511,16 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
   return h;
 }
 
+/// Scratch space of relaxed_reachability: kept by the caller between passes, so a pass allocates
+/// only its result once the vectors have their size.
+struct RelaxedWorkspace {
+  std::vector<double> fact_cost, acc;
+  std::vector<std::uint32_t> fact_support, cond_support, remaining, reach_order, extra;
+  std::vector<char> fact_settled, is_goal, marked;
+  std::vector<std::tuple<double, std::uint64_t, std::uint32_t>> heap;
+  std::vector<CondId> stack;
+};
+
 /// Relaxed forward reachability over the graph's actions from s (a generalized Dijkstra over facts
 /// `var = value`): a condition is reached by the cheapest reached fact that satisfies it (a test
 /// condition: any reached value of its variable that passes the test), an action when all its
@@ -472,12 +528,15 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
 /// The relaxed plan is extracted backward from the goal through best supporters.
 /// `stop` (optional) is polled every 256 steps: on a big graph one pass is long (seconds under the
 /// sanitizers), and a time limit or cancel must end it; the result is then `interrupted`.
+/// `ws` (optional): scratch kept between passes (the search keeps one).
 template <domain D>
 RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p, const State& s, HeuristicKind kind,
-                                   const StopCondition* stop = nullptr) {
+                                   const StopCondition* stop = nullptr, RelaxedWorkspace* ws = nullptr) {
+  RelaxedWorkspace local;
+  RelaxedWorkspace& w = ws ? *ws : local;
   const auto& conds = g.conditions();
-  const auto& actions = g.actions();
-  const std::size_t nc = conds.size(), na = actions.size();
+  const auto& graph_facts = g.facts();
+  const std::size_t nc = conds.size(), na = g.actions().size(), nf = graph_facts.size();
   auto oracle = p.oracle();
   RelaxedResult r;
   r.cond_reached.assign(nc, 0);
@@ -493,75 +552,79 @@ RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p,
   }
   for (ActionId a = 0; a < na; ++a) {
     bool ok = !g.dead(a);
-    for (CondId c : g.action_conditions(a)) ok = ok && r.cond_satisfied[c];
+    for (CondId c : g.flat_conditions(a)) ok = ok && r.cond_satisfied[c];
     if (ok) r.applicable.push_back(a);
   }
 
   std::vector<double>& cond_cost = r.cond_cost;
   cond_cost.assign(nc, infinity);
-  std::vector<std::uint32_t> cond_support(nc, no_id);  // the fact that reached it
-  std::vector<std::uint32_t> remaining(na);
-  std::vector<double> acc(na, 0.0);
-  std::vector<std::uint32_t> reach_order(na, no_id);
+  w.cond_support.assign(nc, no_id);  // the fact that reached it
+  w.remaining.resize(na);
+  w.acc.assign(na, 0.0);
+  w.reach_order.assign(na, no_id);
   std::uint32_t reached_actions = 0;
   for (ActionId a = 0; a < na; ++a)  // a dead action keeps one condition more than it has: never reached
-    remaining[a] = static_cast<std::uint32_t>(g.action_conditions(a).size()) + (g.dead(a) ? 1 : 0);
+    w.remaining[a] = static_cast<std::uint32_t>(g.flat_conditions(a).size()) + (g.dead(a) ? 1 : 0);
 
-  struct Fact {
-    VarId var;
-    ValueId value;
-    double cost;
-    ActionId support;
-    bool settled;
-  };
-  std::vector<Fact> facts;
-  std::unordered_map<std::uint64_t, std::uint32_t> fact_index;  // lookups only
-  using Entry = std::tuple<double, std::uint64_t, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  // Facts: the graph's, then one per state value that no action assigns and no condition names
+  // (w.extra holds its variable); such a value can only pass tests.
+  w.extra.clear();
+  std::vector<std::uint32_t> state_fact(s.size());
+  for (VarId x = 0; x < s.size(); ++x) {
+    state_fact[x] = g.find_fact(x, s[x]);
+    if (state_fact[x] == no_id) state_fact[x] = static_cast<std::uint32_t>(nf + w.extra.size()), w.extra.push_back(x);
+  }
+  const std::size_t nfacts = nf + w.extra.size();
+  w.fact_cost.assign(nfacts, infinity);
+  w.fact_support.assign(nfacts, no_id);
+  w.fact_settled.assign(nfacts, 0);
+  auto& heap = w.heap;
+  heap.clear();
+  const auto later = std::greater<>{};
   std::uint64_t seq = 0;
-  auto push_fact = [&](VarId x, ValueId v, double cost, ActionId support) {
-    const std::uint64_t k = (static_cast<std::uint64_t>(x) << 32) | v;
-    auto [it, inserted] = fact_index.emplace(k, static_cast<std::uint32_t>(facts.size()));
-    if (inserted) facts.push_back({x, v, infinity, no_id, false});
-    Fact& f = facts[it->second];
-    if (f.settled || cost >= f.cost) return;
-    f.cost = cost;
-    f.support = support;
-    heap.emplace(cost, seq++, it->second);
+  auto push_fact = [&](std::uint32_t f, double cost, ActionId support) {
+    if (w.fact_settled[f] || cost >= w.fact_cost[f]) return;
+    w.fact_cost[f] = cost;
+    w.fact_support[f] = support;
+    heap.emplace_back(cost, seq++, f);
+    std::push_heap(heap.begin(), heap.end(), later);
   };
   auto reach_action = [&](ActionId a, double base) {
-    reach_order[a] = reached_actions++;
-    const double cost = base + actions[a].cost;
-    for (const auto& e : actions[a].eff) push_fact(e.var, e.value, cost, a);
+    w.reach_order[a] = reached_actions++;
+    const double cost = base + g.cost(a);
+    for (std::uint32_t f : g.effect_facts(a)) push_fact(f, cost, a);
   };
-  std::vector<char> is_goal(nc, 0);
+  w.is_goal.assign(nc, 0);
   std::size_t goal_left = 0;
   for (CondId c : g.goal())
-    if (!is_goal[c]) is_goal[c] = 1, ++goal_left;
+    if (!w.is_goal[c]) w.is_goal[c] = 1, ++goal_left;
   auto reach_cond = [&](CondId c, double cost, std::uint32_t fact) {
     r.cond_reached[c] = 1;
     cond_cost[c] = cost;
-    cond_support[c] = fact;
-    if (is_goal[c]) --goal_left;
+    w.cond_support[c] = fact;
+    if (w.is_goal[c]) --goal_left;
     for (ActionId a : g.consumers(c)) {
-      acc[a] = kind == HeuristicKind::Max ? std::max(acc[a], cost) : acc[a] + cost;
-      if (--remaining[a] == 0) reach_action(a, acc[a]);
+      w.acc[a] = kind == HeuristicKind::Max ? std::max(w.acc[a], cost) : w.acc[a] + cost;
+      if (--w.remaining[a] == 0) reach_action(a, w.acc[a]);
     }
   };
 
-  for (VarId x = 0; x < s.size(); ++x) push_fact(x, s[x], 0.0, no_id);
+  for (VarId x = 0; x < s.size(); ++x) push_fact(state_fact[x], 0.0, no_id);
   for (ActionId a = 0; a < na; ++a)
-    if (remaining[a] == 0) reach_action(a, 0.0);
+    if (w.remaining[a] == 0) reach_action(a, 0.0);
   for (std::size_t step = 0; !heap.empty() && goal_left > 0; ++step) {
     if (stopped(step)) return r;
-    const auto [cost, unused, fi] = heap.top();
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const auto [cost, unused, fi] = heap.back();
     (void)unused;
-    heap.pop();
-    if (facts[fi].settled || cost > facts[fi].cost) continue;
-    facts[fi].settled = true;
-    const VarId x = facts[fi].var;
-    const ValueId v = facts[fi].value;
-    if (const CondId c = g.find_equality(x, v); c != no_id && !r.cond_reached[c]) reach_cond(c, cost, fi);
+    heap.pop_back();
+    if (w.fact_settled[fi] || cost > w.fact_cost[fi]) continue;
+    w.fact_settled[fi] = 1;
+    const bool extra = fi >= nf;
+    const VarId x = extra ? w.extra[fi - nf] : graph_facts[fi].var;
+    const ValueId v = extra ? s[x] : graph_facts[fi].value;
+    if (const CondId c = extra ? no_id : graph_facts[fi].equality; c != no_id && !r.cond_reached[c])
+      reach_cond(c, cost, fi);
     for (CondId c : g.tests_on(x))
       if (!r.cond_reached[c] && p.test(conds[c].test, v)) reach_cond(c, cost, fi);
   }
@@ -573,21 +636,22 @@ RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p,
     r.goal_cost = kind == HeuristicKind::Max ? std::max(r.goal_cost, cond_cost[c]) : r.goal_cost + cond_cost[c];
 
   // Relaxed plan: best supporters, backward from the goal.
-  std::vector<char> marked(na, 0);
-  std::vector<CondId> stack(g.goal().begin(), g.goal().end());
+  w.marked.assign(na, 0);
+  auto& stack = w.stack;
+  stack.assign(g.goal().begin(), g.goal().end());
   while (!stack.empty()) {
     const CondId c = stack.back();
     stack.pop_back();
-    const ActionId a = facts[cond_support[c]].support;
-    if (a == no_id || marked[a]) continue;
-    marked[a] = 1;
+    const ActionId a = w.fact_support[w.cond_support[c]];
+    if (a == no_id || w.marked[a]) continue;
+    w.marked[a] = 1;
     r.relaxed_plan.push_back(a);
-    for (CondId d : g.action_conditions(a)) stack.push_back(d);
+    for (CondId d : g.flat_conditions(a)) stack.push_back(d);
   }
   std::sort(r.relaxed_plan.begin(), r.relaxed_plan.end(),
-            [&](ActionId a, ActionId b) { return reach_order[a] < reach_order[b]; });
+            [&](ActionId a, ActionId b) { return w.reach_order[a] < w.reach_order[b]; });
   r.h_ff = 0;
-  for (ActionId a : r.relaxed_plan) r.h_ff += actions[a].cost;
+  for (ActionId a : r.relaxed_plan) r.h_ff += g.cost(a);
   return r;
 }
 

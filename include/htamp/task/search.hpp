@@ -308,7 +308,7 @@ class HbfSearch {
   // --- HBF step 2: relaxed forward reachability and the heuristic --------------------------------
   RelaxedResult relax(const State& s) {
     const auto t0 = Clock::now();
-    RelaxedResult r = relaxed_reachability(graph_, problem_, s, heuristic_, &stop_);
+    RelaxedResult r = relaxed_reachability(graph_, problem_, s, heuristic_, &stop_, &relax_ws_);
     stats_.heuristic_seconds += seconds_since(t0);
     return r;
   }
@@ -797,6 +797,7 @@ class HbfSearch {
 
   Problem<D> problem_;
   ReachabilityGraph<D> graph_;
+  RelaxedWorkspace relax_ws_;  // relaxed_reachability's scratch, reused by every pass
   const HbfParams& params_;
   HeuristicKind heuristic_;  // params_.heuristic, until enforced hill climbing hands over
   Rng& rng_;
