@@ -247,7 +247,7 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
     return n;
   };
   humanoid::PlannerOptions options;
-  options.seed = 16;  // 2 red blocks moved (seeds 1-15 of the search as it is now move one)
+  options.seed = 18;  // 2 red blocks moved (seeds 1-17 of the search as it is now move one)
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   options.elimination_draws = -1;
   const humanoid::PlanOutcome searched = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);

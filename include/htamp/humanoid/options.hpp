@@ -33,11 +33,12 @@ struct GeometryParams {
   /// route); a way around enabled fields gets a tenth, a deferred route of the final plan four
   /// times as many. Iterations, not seconds: the same seed gives the same plan on any machine.
   std::size_t route_iterations = 4000;
-  /// Random shortcuts of a search route (RouteParams::shortcut_attempts). 25, not 100: a route
-  /// of the search decides which fields it crosses and what the walk costs, and the final plan's
-  /// walks are shortened again in full (RouteParams::shorten_attempts, reroute). With 25 here
-  /// and 15 standing shortcuts the bundled robots planned up to 43 % faster (docs/humanoid.md).
-  std::size_t route_shortcuts = 25;
+  /// Random shortcuts of a search route (RouteParams::shortcut_attempts). None (was 25, and 100
+  /// before that): a search route keeps its waypoint reduction, which is what decides the fields
+  /// it crosses, and the final plan's walks are shortened again in full
+  /// (RouteParams::shorten_attempts, reroute). Over puzzle seeds 1-100 the deferred search's
+  /// median fell from 1.14 to 0.79 s (docs/humanoid.md, "No shortcuts in the search's routes").
+  std::size_t route_shortcuts = 0;
   /// A star route between two stances is the straight walk where that is free
   /// (RouteParams::star_straight_first): most walks within a room need no edge through the star's
   /// centre, and the search's walks are as short as the final plan's.
