@@ -37,7 +37,8 @@ struct GeometryParams {
   /// before that): a search route keeps its waypoint reduction, which is what decides the fields
   /// it crosses, and the final plan's walks are shortened again in full
   /// (RouteParams::shorten_attempts, reroute). Over puzzle seeds 1-100 the deferred search's
-  /// median fell from 1.14 to 0.79 s (docs/humanoid.md, "No shortcuts in the search's routes").
+  /// median fell from 1.14 to 0.79 s (docs/humanoid.md, "The heuristic over a flat graph, no
+  /// shortcuts in the search's routes").
   std::size_t route_shortcuts = 0;
   /// A star route between two stances is the straight walk where that is free
   /// (RouteParams::star_straight_first): most walks within a room need no edge through the star's

@@ -515,7 +515,7 @@ double red_black_value(const ReachabilityGraph<D>& g, Problem<D>& p, const State
 /// only its result once the vectors have their size.
 struct RelaxedWorkspace {
   std::vector<double> fact_cost, acc;
-  std::vector<std::uint32_t> fact_support, cond_support, remaining, reach_order, extra;
+  std::vector<std::uint32_t> fact_support, cond_support, remaining, reach_order, extra, state_fact;
   std::vector<char> fact_settled, is_goal, marked;
   std::vector<std::tuple<double, std::uint64_t, std::uint32_t>> heap;
   std::vector<CondId> stack;
@@ -569,7 +569,8 @@ RelaxedResult relaxed_reachability(const ReachabilityGraph<D>& g, Problem<D>& p,
   // Facts: the graph's, then one per state value that no action assigns and no condition names
   // (w.extra holds its variable); such a value can only pass tests.
   w.extra.clear();
-  std::vector<std::uint32_t> state_fact(s.size());
+  std::vector<std::uint32_t>& state_fact = w.state_fact;
+  state_fact.resize(s.size());
   for (VarId x = 0; x < s.size(); ++x) {
     state_fact[x] = g.find_fact(x, s[x]);
     if (state_fact[x] == no_id) state_fact[x] = static_cast<std::uint32_t>(nf + w.extra.size()), w.extra.push_back(x);
