@@ -46,6 +46,7 @@ endif()
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 endif()
+find_package(Threads REQUIRED)  # core/workers.hpp (PlannerOptions::threads)
 find_package(urdfdom QUIET)
 find_package(fcl 0.7 QUIET)
 find_package(ccd QUIET)
@@ -53,7 +54,7 @@ find_package(nlohmann_json 3.10 QUIET)
 
 # --- the header-only library, one INTERFACE target per component ---
 include(cmake/sources.cmake)  # HTAMP_COMPONENTS and HTAMP_HEADERS_<component>
-set(htamp_deps_core Eigen3::Eigen)
+set(htamp_deps_core Eigen3::Eigen Threads::Threads)
 set(htamp_deps_urdf htamp_core urdfdom::urdfdom_model)
 set(htamp_deps_fcl htamp_core fcl ccd)
 set(htamp_deps_humanoid htamp_core htamp_urdf htamp_fcl nlohmann_json::nlohmann_json)

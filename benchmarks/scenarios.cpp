@@ -5,7 +5,7 @@
 // one aborts the run (a wrong plan is a defect, not a data point).
 //   bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b,..]
 //                   [--strategies a,b,..] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D]
-//                   [--lazy-standing on|off]
+//                   [--lazy-standing on|off] [--threads N,M,..]
 // Both search controls by default (enforced hill climbing, the planner's default, and the paper's
 // deferred GBFS). A failed run counts in the time median at the time limit, as the paper counts it.
 // Figures: scenario_<name>_<strategy>_{success,median_s,mad_s,plan_length,footsteps_ms} for the
@@ -16,11 +16,16 @@
 // returned (..._first_execution_s), and the time to the first plan (..._first_s). The search
 // overhead (..._search_overhead): planning time over the summed time of making the samples the
 // plan uses (its grasp IK with standing trajectories, its routes), each timed when it was made.
+// --threads 1,2 runs every cell with each thread count (PlannerOptions::threads; keys of a count
+// other than 1 end in _t<N>) and compares each seed's plan with the first count's, but for the
+// wall-clock fields (..._same_plan: the % of solved seeds whose plans are equal; any difference is
+// reported on stderr).
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,6 +78,8 @@ humanoid::PlannerOptions options_of(const std::string& search) {
 
 struct Cell {
   std::string robot, scenario, strategy, search;
+  std::size_t threads = 1;
+  int compared = 0, same = 0;  // plans compared with the first thread count's, and equal
   int trials = 0, solved = 0;
   std::vector<double> seconds, length, footsteps_ms;
   std::vector<double> footsteps, steps_per_m, execution_s;  // plan quality
@@ -101,7 +108,15 @@ struct Settings {
   double optimize = 0;
   int elimination_draws = humanoid::PlannerOptions{}.elimination_draws;
   bool lazy_standing = humanoid::GeometryParams{}.lazy_standing;
+  std::vector<std::size_t> threads{1};
 };
+
+/// A plan without its wall-clock fields, for comparing the plans of two thread counts.
+io::Plan without_clock(io::Plan p) {
+  p.stats.planning_time_s = 0;
+  p.stats.footstep_time_s = 0;
+  return p;
+}
 
 /// Runs every cell of `robot`; false when a plan is invalid (the run stops).
 template <class Robot>
@@ -114,11 +129,14 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
     const io::Scenario sc = io::load_scenario(std::string(HTAMP_SOURCE_DIR) + "/examples/scenarios/" + name + suffix + ".json");
     for (const std::string& strategy : set.strategies)
     for (const std::string& search : set.searches) {
+    std::vector<std::optional<io::Plan>> first_plans(static_cast<std::size_t>(set.trials) + 1);  // of threads[0]
+    for (const std::size_t threads : set.threads) {
       Cell cell;
       cell.robot = rname;
       cell.scenario = name;
       cell.strategy = strategy;
       cell.search = search;
+      cell.threads = threads;
       for (int seed = 1; seed <= set.trials; ++seed) {
         humanoid::PlannerOptions o = options_of(search);
         o.strategy = strategy_of(strategy);
@@ -127,11 +145,20 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         o.optimize = set.optimize;
         o.elimination_draws = set.elimination_draws;
         o.geometry.lazy_standing = set.lazy_standing;
+        o.threads = threads;
         const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, sc, o);
         ++cell.trials;
-        std::fprintf(stderr, "  %s %s %s %s seed %d: %s, %.2f s\n", rname.c_str(), name.c_str(), strategy.c_str(),
-                     search.c_str(), seed,
+        std::fprintf(stderr, "  %s %s %s %s threads %zu seed %d: %s, %.2f s\n", rname.c_str(), name.c_str(), strategy.c_str(),
+                     search.c_str(), threads, seed,
                      out.solved() ? "solved" : out.plan.reason.c_str(), out.plan.stats.planning_time_s);
+        std::optional<io::Plan>& first = first_plans[static_cast<std::size_t>(seed)];
+        if (threads == set.threads.front()) {
+          first = without_clock(out.plan);
+        } else if (first && (first->solved || out.solved())) {
+          ++cell.compared;
+          if (*first == without_clock(out.plan)) ++cell.same;
+          else std::fprintf(stderr, "    the plan differs from the one with %zu threads\n", set.threads.front());
+        }
         if (!out.solved()) {
           // Counted at the limit, as the paper's Fig. 10 counts a failed run.
           cell.seconds.push_back(set.time_limit);
@@ -166,10 +193,13 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       for (char& ch : search_key)
         if (ch == '/' || ch == '+') ch = '_';
       const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy +
-                              (search == "ehc" ? "" : "_" + search_key);
+                              (search == "ehc" ? "" : "_" + search_key) +
+                              (threads == 1 ? "" : "_t" + std::to_string(threads));
       bench::figure((key + "_success").c_str(), 100.0 * cell.solved / cell.trials);
       bench::figure((key + "_median_s").c_str(), bench::median(cell.seconds));
       bench::figure((key + "_mad_s").c_str(), bench::mad(cell.seconds));
+      bench::figure((key + "_p90_s").c_str(), bench::quantile(cell.seconds, 0.9));
+      if (cell.compared > 0) bench::figure((key + "_same_plan").c_str(), 100.0 * cell.same / cell.compared);
       bench::figure((key + "_plan_length").c_str(), bench::median(cell.length));
       bench::figure((key + "_footsteps_ms").c_str(), bench::median(cell.footsteps_ms));
       bench::figure((key + "_footsteps").c_str(), bench::median(cell.footsteps));
@@ -186,6 +216,7 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       }
       std::fflush(stdout);
       cells.push_back(std::move(cell));
+    }
     }
   }
   return true;
@@ -216,10 +247,26 @@ int main(int argc, char** argv) {
       }
       set.elimination_draws = static_cast<int>(d);
     }
+    else if (a == "--threads" && has_value) {
+      set.threads.clear();
+      for (const std::string& v : bench::split_list(argv[++i])) {
+        char* end = nullptr;
+        const long n = std::strtol(v.c_str(), &end, 10);
+        if (end == v.c_str() || *end != '\0' || n < 1 || n > 64) {
+          std::fprintf(stderr, "bench_scenarios: --threads expects whole numbers in 1..64, got \"%s\"\n", v.c_str());
+          return 2;
+        }
+        set.threads.push_back(static_cast<std::size_t>(n));
+      }
+      if (set.threads.empty()) {
+        std::fprintf(stderr, "bench_scenarios: --threads expects at least one count\n");
+        return 2;
+      }
+    }
     else if (a == "--lazy-standing" && has_value && (std::strcmp(argv[i + 1], "on") == 0 || std::strcmp(argv[i + 1], "off") == 0))
       set.lazy_standing = std::strcmp(argv[++i], "on") == 0;
     else {
-      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D] [--lazy-standing on|off]\n");
+      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D] [--lazy-standing on|off] [--threads N,M,..]\n");
       return 2;
     }
   }
@@ -244,20 +291,24 @@ int main(int argc, char** argv) {
   // counts in the time median at the limit, as the paper counts it).
   // Plan quality beside it (medians of the solved runs): footsteps, footsteps per metre of route,
   // and the execution-time estimate (stats.execution_time_s).
-  std::printf("\ntime: median (MAD) of every run, a failed run at the limit (%.0f s); the rest: of the solved runs\n",
+  std::printf("\ntime: median (MAD) and p90 of every run, a failed run at the limit (%.0f s); the rest: of the solved runs\n",
               set.time_limit);
   std::printf("steps/bound: median (max) over the plans of footsteps over the footstep bound (walking each route segment facing\n"
               "along it, turning on the spot; a passage the walking box fits facing neither way is walked at the heading that\n"
               "fits and costs the fewest steps); route/lower: the largest route over the shortest path of the walking volume's\n"
               "inscribed disc between its ends (benchmarks/support/plan_quality.hpp)\n");
-  std::printf("%-8s %-8s %-9s %-10s %8s %18s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search", "success",
-              "time median (MAD)", "plan length", "paper", "footsteps ms", "footsteps", "per m", "execution", "overhead");
+  const bool compare = set.threads.size() > 1;
+  std::printf("%-8s %-8s %-9s %-10s %7s %8s %18s %8s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search",
+              "threads", "success", "time median (MAD)", "p90", "plan length", "paper", "footsteps ms", "footsteps", "per m",
+              "execution", "overhead");
   std::printf(" %13s %13s", "steps/bound", "route/lower");
   if (set.optimize > 0) std::printf(" %16s %14s", "first plan after", "its execution");
+  if (compare) std::printf(" %10s", "same plan");
   std::printf("\n");
   for (const Cell& c : cells) {
-    char time[64] = "-", length[32] = "-", steps[32] = "-", nsteps[32] = "-", per_m[32] = "-", exec[32] = "-", over[32] = "-";
+    char time[64] = "-", p90[32] = "-", length[32] = "-", steps[32] = "-", nsteps[32] = "-", per_m[32] = "-", exec[32] = "-", over[32] = "-";
     std::snprintf(time, sizeof time, "%.2f (%.2f) s", bench::median(c.seconds), bench::mad(c.seconds));
+    std::snprintf(p90, sizeof p90, "%.2f s", bench::quantile(c.seconds, 0.9));
     if (c.solved > 0) {
       std::snprintf(length, sizeof length, "%.0f", bench::median(c.length));
       std::snprintf(steps, sizeof steps, "%.1f", bench::median(c.footsteps_ms));
@@ -266,13 +317,14 @@ int main(int argc, char** argv) {
       std::snprintf(exec, sizeof exec, "%.0f s", bench::median(c.execution_s));
       if (!c.overhead.empty()) std::snprintf(over, sizeof over, "%.1f", bench::median(c.overhead));
     }
-    std::printf("%-8s %-8s %-9s %-10s %7.0f%% %18s %12s %6s %14s %10s %8s %11s %9s", c.robot.c_str(), c.scenario.c_str(),
-                c.strategy.c_str(), c.search.c_str(), 100.0 * c.solved / c.trials, time, length,
-                paper_length(c.robot, c.scenario), steps, nsteps, per_m, exec, over);
+    std::printf("%-8s %-8s %-9s %-10s %7zu %7.0f%% %18s %8s %12s %6s %14s %10s %8s %11s %9s", c.robot.c_str(),
+                c.scenario.c_str(), c.strategy.c_str(), c.search.c_str(), c.threads, 100.0 * c.solved / c.trials, time, p90,
+                length, paper_length(c.robot, c.scenario), steps, nsteps, per_m, exec, over);
     if (c.solved > 0)
       std::printf(" %6.2f (%4.2f) %6.2f", bench::median(c.footstep_ratio), bench::max_of(c.footstep_ratio), bench::max_of(c.route_ratio));
     if (set.optimize > 0 && !c.first_s.empty())
       std::printf(" %14.2f s %12.0f s", bench::median(c.first_s), bench::median(c.first_execution_s));
+    if (compare && c.compared > 0) std::printf(" %6d/%-3d", c.same, c.compared);
     std::printf("\n");
   }
   return 0;

@@ -1,5 +1,6 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max] [--seed N]
 //                          [--time-limit S] [--optimize S] [--elimination-draws D] [--lazy-standing on|off]
+//                          [--threads N]
 //                          [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
 // Plans a scenario of the htamp-scenario/1 format with the robot its robot.model names (a bundled
@@ -11,7 +12,8 @@
 // --elimination-draws D: how often action elimination draws a motion again (PlannerOptions, -1: off).
 // --lazy-standing on: a sampled manipulation whose straight standing path is blocked waits for
 // the search to apply it before its constrained RRT-connect runs (GeometryParams::lazy_standing,
-// off by default). --heuristic: by default h_FF with ehc and red-black with gbfs
+// off by default). --threads N: the standing trajectories' edge checks on N threads (1 to 64,
+// PlannerOptions::threads); the plan is the same for any N. --heuristic: by default h_FF with ehc and red-black with gbfs
 // (humanoid::default_heuristic).
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
 
@@ -49,6 +51,7 @@ struct Args {
   double time_limit = 60;
   double optimize = 0;
   int elimination_draws = htamp::humanoid::PlannerOptions{}.elimination_draws;
+  std::size_t threads = 1;
   bool lazy_standing = htamp::humanoid::GeometryParams{}.lazy_standing;
   bool quiet = false;
 };
@@ -57,7 +60,7 @@ struct Args {
   std::fprintf(stderr,
                "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
                "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
-               "                  [--lazy-standing on|off]\n"
+               "                  [--lazy-standing on|off] [--threads N]\n"
                "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
                what.c_str());
@@ -114,6 +117,11 @@ Args parse(int argc, char** argv) {
       const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), a.elimination_draws);
       if (ec != std::errc() || p != s.data() + s.size() || a.elimination_draws < -1 || a.elimination_draws > 1000)
         usage_error("--elimination-draws must be a whole number in [-1, 1000], not \"" + s + "\"");
+    } else if (arg == "--threads") {
+      const std::string s = value();
+      const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), a.threads);
+      if (ec != std::errc() || p != s.data() + s.size() || a.threads < 1 || a.threads > 64)
+        usage_error("--threads must be a whole number in [1, 64], not \"" + s + "\"");
     } else if (arg == "--lazy-standing") {
       const std::string s = value();
       if (s != "on" && s != "off") usage_error("--lazy-standing must be on or off, not \"" + s + "\"");
@@ -133,7 +141,7 @@ Args parse(int argc, char** argv) {
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
                   "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
-                  "                  [--lazy-standing on|off]\n"
+                  "                  [--lazy-standing on|off] [--threads N]\n"
                   "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
       std::exit(0);
@@ -212,6 +220,7 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   options.time_limit = args.time_limit;
   options.optimize = args.optimize;
   options.elimination_draws = args.elimination_draws;
+  options.threads = args.threads;
   options.geometry.lazy_standing = args.lazy_standing;
   options.hbf.search = args.search;
   options.hbf.heuristic = args.heuristic;

@@ -27,6 +27,7 @@
 #include "htamp/constraints/tsr.hpp"
 #include "htamp/constraints/tsr_factories.hpp"
 #include "htamp/core/angles.hpp"
+#include "htamp/core/workers.hpp"
 #include "htamp/humanoid/concepts.hpp"
 #include "htamp/humanoid/disc_reach.hpp"
 #include "htamp/humanoid/execution_time.hpp"
@@ -113,6 +114,12 @@ class HumanoidGeometry {
     standing_ = std::make_unique<walking::StandingPlanner<typename R::LegIk, Backend>>(
         robot_->model, walking::standing_legs(robot), world_.statics, params_.standing);
     build_records();
+  }
+
+  /// The threads the samplers plan standing trajectories on (PlannerOptions::threads).
+  void set_threads(std::size_t threads) {
+    team_ = threads > 1 ? std::make_unique<WorkerTeam>(threads) : nullptr;
+    standing_->set_team(team_.get());
   }
 
   // --- names and counts -------------------------------------------------------------------
@@ -974,6 +981,7 @@ class HumanoidGeometry {
   // around the fields exists is answered once per stance), and holding routes in both worlds.
   std::unique_ptr<walking::RoutePlanner<Backend>> free_routes_, field_routes_, holding_routes_, field_holding_routes_;
   std::unique_ptr<walking::StandingPlanner<typename R::LegIk, Backend>> standing_;
+  std::unique_ptr<WorkerTeam> team_;  // set_threads
   Records rec_;
   std::vector<std::size_t> initial_pose_;
   std::vector<GraspRegions> regions_of_;  ///< per object: the hand's grasp regions, in its frame

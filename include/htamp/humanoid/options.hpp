@@ -117,6 +117,11 @@ struct PlannerOptions {
   RouteStrategy strategy = RouteStrategy::Star;
   std::uint64_t seed = 1;
   double time_limit = 60.0;  ///< seconds, for the whole job (search, deferred routes, footsteps)
+  /// Threads that plan (1 to 64): the samplers' standing trajectories check the states of each
+  /// long edge of their constrained RRT-connect and of its shortcuts on this many threads
+  /// (walking/standing.hpp). Every check's answer depends on its state alone, so the plan is the
+  /// same for every thread count (but for its wall-clock fields).
+  std::size_t threads = 1;
   /// HBF's search control and successor generation (task/search.hpp); its sampler budget per
   /// evaluation comes from `geometry.samples_per_evaluation`, its progress hook from `progress`.
   /// Enforced hill climbing by default: the paper ran deferred greedy best-first, but in the

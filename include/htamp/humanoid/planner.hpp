@@ -33,6 +33,8 @@ template <collision::collision_backend Backend, humanoid_robot R>
 PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const PlannerOptions& options,
                           const Backend& prototype = Backend{}) {
   const Clock::time_point t0 = Clock::now();
+  HTAMP_CHECK(options.threads >= 1 && options.threads <= 64,
+              "PlannerOptions::threads must be in [1, 64], not " + std::to_string(options.threads));
   StopCondition stop;
   stop.set_time_limit(options.time_limit);
   if (options.cancel) stop.set_cancel_flag(options.cancel);
@@ -48,6 +50,7 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   gp.strategy = options.strategy;
   using Geometry = HumanoidGeometry<R, Backend>;
   Geometry geo(robot, scenario, gp, prototype);
+  geo.set_threads(options.threads);
   plan.joint_names = plan_joint_names(robot.model);
   plan.walking_geometry = plan_walking_geometry(geo.walking_volume());
 

@@ -37,6 +37,7 @@
 #include "htamp/core/random.hpp"
 #include "htamp/core/status.hpp"
 #include "htamp/core/stop.hpp"
+#include "htamp/core/workers.hpp"
 #include "htamp/ik/analytic_limb_ik.hpp"
 #include "htamp/ik/stance_check.hpp"
 #include "htamp/kinematics/algorithms.hpp"
@@ -180,7 +181,8 @@ class FeetFixedProjector {
 
 /// Plans standing trajectories with the feet fixed. Holds the projector, buffers and the fallback
 /// planner's coordinates; the backend (robot geometry set, held object attached by the caller) is
-/// held by reference. One per thread.
+/// held by reference. One per thread; with set_team, the fallback planner's state checks run on
+/// the team (a projector per worker; the backend's queries are const), with the same answers.
 template <ik::analytic_limb_ik Leg, collision::collision_backend B>
 class StandingPlanner {
  public:
@@ -203,6 +205,15 @@ class StandingPlanner {
     dim_ = static_cast<Index>(upper_.size()) + 6;
     sa_.resize(dim_);
     sb_.resize(dim_);
+  }
+
+  /// The team the constrained RRT-connect's edge checks (and its shortcuts') run on; nullptr: the
+  /// calling thread alone. The team must outlive the planner's calls and serve one call at a time.
+  void set_team(WorkerTeam* team) {
+    team_ = team && team->size() > 1 ? team : nullptr;
+    helpers_.clear();
+    if (team_)
+      for (std::size_t w = 1; w < team_->size(); ++w) helpers_.push_back({proj_, VectorX(model_->nq())});
   }
 
   /// Objects the robot may touch (e.g. the object being grasped, the pressed button).
@@ -231,6 +242,14 @@ class StandingPlanner {
     StandingResult r;
     projections_ = 0;
     proj_.set_soles_from(q_from);
+    if (!helpers_.empty()) {
+      std::array<Isometry3, 4> soles;
+      for (std::size_t i = 0; i < proj_.legs().size(); ++i) soles[i] = proj_.world_T_sole(i);
+      for (Helper& h : helpers_) {
+        h.proj.set_soles(std::span<const Isometry3>(soles.data(), proj_.legs().size()));
+        h.projections = 0;
+      }
+    }
     if (!valid(q_from)) return fail(r, Status::InvalidStart, "start: " + why(q_from));
     {
       const ik::StanceReport rep = proj_.check(q_to);
@@ -246,7 +265,7 @@ class StandingPlanner {
     r.path.push_back(q_from);
     if (params_.try_straight && append_segment(sa_, q_from, sb_, q_to, r.path)) {
       r.status = Status::Solved;
-      r.projections = projections_;
+      r.projections = projections();
       return r;
     }
     if (!params_.use_rrt || !allow_rrt) {
@@ -258,8 +277,10 @@ class StandingPlanner {
     State lo(dim_), hi(dim_);
     bounds(sa_, sb_, lo, hi);
     plan::RealVectorSpace<> space(lo, hi);
-    auto checker = [this](const State& s) { return project_state(s, q_) && valid_projected(q_); };
-    plan::DiscreteMotionValidator validator(space, checker, params_.max_joint_step);
+    // Every state projected from q_from's legs (not from the state checked before): its answer is
+    // a function of the state alone, the same on any worker in any order.
+    auto checker = [this](const State& s, std::size_t w) { return check_state(s, w); };
+    plan::TeamMotionValidator validator(space, checker, params_.max_joint_step, team_);
     plan::RrtConnect<plan::RealVectorSpace<>, decltype(validator)> rrt(space, validator, plan::RrtConnectParams{params_.rrt_range});
     const StopCondition budget = StopCondition(stop).set_max_iterations(
         std::min(stop.max_iterations(), params_.rrt_iterations));
@@ -285,7 +306,7 @@ class StandingPlanner {
       qa = r.path.back();
     }
     r.status = Status::Solved;
-    r.projections = projections_;
+    r.projections = projections();
     return r;
   }
 
@@ -313,13 +334,31 @@ class StandingPlanner {
     r.status = s;
     r.failure = std::move(why);
     r.path.clear();
-    r.projections = projections_;
+    r.projections = projections();
     return r;
   }
   // The collision checks of the configuration whose FK proj_.data() holds.
-  bool collision_free() {
-    return !collision::robot_in_collision(*backend_, std::span<const Isometry3>(proj_.data().world_T_frame),
+  bool collision_free() { return collision_free(proj_.data()); }
+  bool collision_free(const kin::Data& data) const {
+    return !collision::robot_in_collision(*backend_, std::span<const Isometry3>(data.world_T_frame),
                                           std::span<const collision::ObjectId>(ignore_));
+  }
+  std::size_t projections() const {
+    std::size_t n = projections_;
+    for (const Helper& h : helpers_) n += h.projections;
+    return n;
+  }
+  // The fallback planner's check of state s on worker w: projected from template_ (q_from).
+  bool check_state(const State& s, std::size_t w) {
+    if (w == 0) {
+      q_ = template_;
+      return project_state(s, q_) && valid_projected(q_);
+    }
+    Helper& h = helpers_[w - 1];
+    ++h.projections;
+    h.q = template_;
+    return write_state(s, h.q) && h.proj.project(h.q) && h.proj.check_projected(h.q).ok() &&
+           collision_free(h.proj.data());
   }
   std::string why(const Eigen::Ref<const VectorX>& q) {
     const ik::StanceReport rep = proj_.check(q);
@@ -343,6 +382,10 @@ class StandingPlanner {
   // Writes s into q (upper joints, pelvis) and projects; q's legs are the IK seed.
   bool project_state(const State& s, VectorX& q) {
     ++projections_;
+    return write_state(s, q) && proj_.project(q);
+  }
+  // Writes s into q: its upper joints and pelvis (q's legs kept). Const: any worker may call it.
+  bool write_state(const State& s, VectorX& q) const {
     if (q.size() != model_->nq()) q = template_;
     for (std::size_t i = 0; i < upper_.size(); ++i) q[upper_[i]] = s[static_cast<Index>(i)];
     const Index o = static_cast<Index>(upper_.size());
@@ -354,7 +397,7 @@ class StandingPlanner {
     q[4] = R.y();
     q[5] = R.z();
     q[6] = R.w();
-    return proj_.project(q);
+    return true;
   }
 
   // Appends the projected states of the straight segment sa -> sb (exclusive of qa, inclusive of
@@ -431,6 +474,13 @@ class StandingPlanner {
   VectorX template_, q_;
   State sa_, sb_;
   std::size_t projections_ = 0;
+  struct Helper {  // a worker's own projector (its Data) and configuration buffer
+    FeetFixedProjector<Leg> proj;
+    VectorX q;
+    std::size_t projections = 0;
+  };
+  WorkerTeam* team_ = nullptr;
+  std::vector<Helper> helpers_;  // workers 1.. of team_
 };
 
 /// A walking robot's two legs (left, right) as StandingLegs: its leg solvers, pelvis and soles.
