@@ -183,6 +183,11 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                    "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json;--elimination-draws;-2"
                    -DEXPECT=2 "-DMATCH=--elimination-draws must be a whole number in .-1, 1000., not .-2."
                    -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
+  add_test(NAME cli/threads_bad_value
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan>
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json;--threads;0"
+                   -DEXPECT=2 "-DMATCH=--threads must be a whole number in .1, 64., not .0."
+                   -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
   # A URDF variant of the DRC-HUBO planned and validated; its grasp seeds saved and read back.
   add_test(NAME cli/urdf_variant_and_seed_file
            COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan> -DVALIDATE=$<TARGET_FILE:htamp-validate>
@@ -196,6 +201,12 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                    -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/swap.json
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/same_seed -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_seed_same_plan.cmake)
   set_tests_properties(cli/same_seed_same_plan PROPERTIES TIMEOUT 300)
+  # One plan file whatever the thread count (the puzzle: the most constrained RRT-connect calls).
+  add_test(NAME cli/threads_same_plan
+           COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan>
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/puzzle.json -DSEED=3
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads_same_plan.cmake)
+  set_tests_properties(cli/threads_same_plan PROPERTIES TIMEOUT 300)
 endif()
 
 # The replay page in headless Chromium, and htamp-view's command line (tests/viewer/CMakeLists.txt).

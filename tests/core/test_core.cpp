@@ -1,12 +1,16 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "htamp/core/angles.hpp"
 #include "htamp/core/pose.hpp"
 #include "htamp/core/random.hpp"
 #include "htamp/core/stop.hpp"
+#include "htamp/core/workers.hpp"
 
 using namespace htamp;
 
@@ -87,4 +91,34 @@ TEST_CASE("StopCondition honours iterations and cancel", "[core]") {
   cancel = true;
   CHECK(c.should_stop());
   CHECK(StopCondition::after_seconds(-1.0).should_stop());
+}
+
+TEST_CASE("WorkerTeam runs the job once on each worker, the caller as worker 0", "[core][workers]") {
+  for (std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{3}}) {
+    WorkerTeam team(n);
+    CHECK(team.size() == n);
+    const std::thread::id caller = std::this_thread::get_id();
+    for (int round = 0; round < 200; ++round) {
+      std::vector<std::atomic<int>> calls(n);
+      std::atomic<bool> zero_on_caller{false};
+      team.run([&](std::size_t w) {
+        calls[w].fetch_add(1);
+        if (w == 0) zero_on_caller = std::this_thread::get_id() == caller;
+      });
+      for (std::size_t w = 0; w < n; ++w) REQUIRE(calls[w].load() == 1);
+      REQUIRE(zero_on_caller.load());
+    }
+  }
+}
+
+TEST_CASE("WorkerTeam rethrows a worker's exception on the caller and stays usable", "[core][workers]") {
+  WorkerTeam team(2);
+  CHECK_THROWS_WITH(team.run([](std::size_t w) {
+    if (w == 1) throw Error("worker 1 failed");
+  }),
+                    "worker 1 failed");
+  std::atomic<int> sum{0};
+  team.run([&](std::size_t w) { sum += static_cast<int>(w) + 1; });
+  CHECK(sum.load() == 3);
+  CHECK_THROWS_AS(WorkerTeam(0), Error);
 }

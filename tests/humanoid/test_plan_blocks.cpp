@@ -289,3 +289,30 @@ TEST_CASE("blocks: blue_1 is picked out of its cross of red blocks, no red block
   for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
   CHECK(report.valid());
 }
+
+// PlannerOptions::threads: the standing planner's edge checks on a team of threads. Every check's
+// answer depends on its state alone, so the plan is the one a single thread makes (the JVRC-1 here,
+// the DRC-HUBO's puzzle in cli/threads_same_plan); a thread count out of range is refused.
+TEST_CASE("blocks: the same plan on 1 and 2 threads (JVRC-1), and 0 threads refused", "[humanoid][plan][threads]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks_jvrc1.json");
+  humanoid::PlannerOptions options;
+  options.seed = 2;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  const auto& robot = instances::bundled_jvrc1();
+  std::vector<io::Plan> plans;
+  for (std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
+    options.threads = threads;
+    humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
+    INFO("threads " << threads << ", reason: " << out.plan.reason);
+    REQUIRE(out.solved());
+    out.plan.stats.planning_time_s = out.plan.stats.footstep_time_s = 0;  // the wall-clock fields
+    plans.push_back(std::move(out.plan));
+  }
+  CHECK(plans[0] == plans[1]);
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(robot, sc, plans[1]);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
+  CHECK(report.valid());
+  options.threads = 0;
+  CHECK_THROWS_WITH(humanoid::plan_scenario<backends::FclBackend>(robot, sc, options),
+                    Catch::Contains("PlannerOptions::threads must be in [1, 64], not 0"));
+}

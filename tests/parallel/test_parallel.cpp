@@ -222,3 +222,25 @@ TEST_CASE("the humanoid planner in 2 threads on copies of the blocks scenario", 
   INFO("reasons: '" << par[0].reason << "', '" << par[1].reason << "'");
   CHECK(par[0].solved == par[1].solved);
 }
+
+// The threaded planner (PlannerOptions::threads = 2: the standing planner's edge checks on a
+// WorkerTeam): what ThreadSanitizer is to see is the team's hand-over and the helpers' own
+// projectors next to the shared robot and backend. The plan must be the one thread's plan.
+// Hidden like the case above; scripts/tsan runs it.
+TEST_CASE("the humanoid planner on a team of 2 threads plans what it plans on one", "[.][parallel-humanoid]") {
+  const io::Scenario sc =
+      io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  humanoid::PlannerOptions options;
+  options.seed = 17;
+  options.time_limit = 120.0;
+  std::vector<io::Plan> plans;
+  for (std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
+    options.threads = threads;
+    humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
+    INFO("threads " << threads << ", reason: " << out.plan.reason);
+    REQUIRE(out.solved());
+    out.plan.stats.planning_time_s = out.plan.stats.footstep_time_s = 0;  // the wall-clock fields
+    plans.push_back(std::move(out.plan));
+  }
+  CHECK(plans[0] == plans[1]);
+}

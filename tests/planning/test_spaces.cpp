@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <mutex>
 #include <vector>
 
 #include "archetypes.hpp"
@@ -195,4 +196,74 @@ TEST_CASE("SE(2) edges cross the yaw seam the short way", "[planning][validator]
   CHECK(seen == static_cast<std::size_t>(std::ceil(0.5 * (2 * pi - 6.0) / 0.01)));
   // The long way round (through yaw 0) would be blocked: a state at yaw 0 is invalid.
   CHECK_FALSE(validator.check_motion(Pose2{1, 1, 3.0}, Pose2{1, 1, 0.0}));
+}
+
+TEST_CASE("the team motion validator answers as the serial one, for any team size", "[planning][validator][workers]") {
+  using Plane = RealVectorSpace<2>;
+  const Plane space(Plane::State(0.0, 0.0), Plane::State(1.0, 1.0));
+  // Discs of radius 0.05: an edge is blocked where it passes through one.
+  std::vector<Plane::State> discs;
+  Rng rng(7);
+  Plane::State s;
+  for (int i = 0; i < 25; ++i) space.sample_uniform(rng, s), discs.push_back(s);
+  const auto free_at = [&](const Plane::State& q) {
+    for (const Plane::State& c : discs)
+      if ((q - c).norm() < 0.05) return false;
+    return true;
+  };
+  auto serial_checker = [&](const Plane::State& q) { return free_at(q); };
+  DiscreteMotionValidator serial(space, serial_checker, 0.01);
+  auto team_checker = [&](const Plane::State& q, std::size_t) { return free_at(q); };
+  static_assert(team_validity_checker<decltype(team_checker), Plane>);
+  static_assert(!team_validity_checker<decltype(serial_checker), Plane>);  // no worker argument
+  WorkerTeam two(2), three(3);
+  TeamMotionValidator alone(space, team_checker, 0.01);
+  TeamMotionValidator on_two(space, team_checker, 0.01, &two);
+  TeamMotionValidator on_three(space, team_checker, 0.01, &three, 3, 2);
+  static_assert(motion_validator<decltype(on_two), Plane>);
+  int valid = 0, blocked = 0;
+  Plane::State a, b;
+  for (int i = 0; i < 400; ++i) {
+    space.sample_uniform(rng, a);
+    space.sample_uniform(rng, b);
+    const bool want = serial.check_motion(a, b);
+    (want ? valid : blocked)++;
+    REQUIRE(alone.check_motion(a, b) == want);
+    REQUIRE(on_two.check_motion(a, b) == want);
+    REQUIRE(on_three.check_motion(a, b) == want);
+  }
+  CHECK(valid > 40);  // both answers well represented
+  CHECK(blocked > 40);
+  CHECK(alone.checks() == serial.checks());  // alone it is the serial validator, check for check
+  CHECK(on_two.checks() >= serial.checks());  // workers may check past the first invalid state
+}
+
+TEST_CASE("the team motion validator checks every state of a free edge once, over all workers", "[planning][validator][workers]") {
+  using Line = RealVectorSpace<1>;
+  const Line space(Line::State(0.0), Line::State(1.0));
+  std::mutex m;
+  std::vector<double> seen;
+  std::vector<std::size_t> by_worker(2, 0);
+  auto checker = [&](const Line::State& q, std::size_t w) {
+    std::lock_guard<std::mutex> lock(m);
+    seen.push_back(q[0]);
+    ++by_worker[w];
+    return true;
+  };
+  WorkerTeam team(2);
+  TeamMotionValidator v(space, checker, 1.0 / 64);
+  REQUIRE(v.check_motion(Line::State(0.0), Line::State(1.0)));
+  std::sort(seen.begin(), seen.end());
+  REQUIRE(seen.size() == 64);
+  for (std::size_t i = 0; i < 64; ++i) CHECK(seen[i] == Approx(static_cast<double>(i + 1) / 64.0));
+  seen.clear();
+  by_worker.assign(2, 0);
+  TeamMotionValidator on_team(space, checker, 1.0 / 64, &team);
+  REQUIRE(on_team.check_motion(Line::State(0.0), Line::State(1.0)));
+  std::sort(seen.begin(), seen.end());
+  REQUIRE(seen.size() == 64);
+  for (std::size_t i = 0; i < 64; ++i) CHECK(seen[i] == Approx(static_cast<double>(i + 1) / 64.0));
+  CHECK(by_worker[0] == 32 + 1);  // the end b on the caller, then the 63 interior states interleaved
+  CHECK(by_worker[1] == 31);
+  CHECK(on_team.checks() == 64);
 }
