@@ -186,6 +186,40 @@ TEMPLATE_TEST_CASE("a route walked sideways in the open is walked facing along i
   CHECK(as_planned == std::vector<Pose2>{from, to});
 }
 
+// The headings of a route's interior waypoints chosen for the steps (RoutePlanner::choose_headings):
+// an arc planned with its headings twisted (as RRT-connect's samples leave them) is walked facing
+// along each piece, where it keeps every waypoint where it was and both ends as they were.
+TEMPLATE_TEST_CASE("a route's twisted headings are chosen again for the fewest steps", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  furnish(b);
+  const WalkingVolume& v = drchubo_volume();
+  RouteParams rp;
+  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  RoutePlanner<TestType> planner(b, v, room, rp);
+  std::vector<Pose2> route{{0.5, 2.5, 0.0}, {1.1, 2.9, 2.4}, {1.8, 3.0, -2.0}, {2.4, 2.6, 1.5}, {3.0, 2.5, 0.0}};
+  REQUIRE(planner.check_route(route));
+  const std::vector<Pose2> planned = route;
+  const double before = planner.route_steps(route);
+  const double saved = planner.choose_headings(route);
+  INFO("steps " << before << " -> " << planner.route_steps(route));
+  CHECK(saved == before - planner.route_steps(route));
+  CHECK(planner.route_steps(route) < 0.5 * before);
+  REQUIRE(planner.check_route(route));
+  require_route_clear(b, v, room, route);
+  CHECK(route.front() == planned.front());
+  CHECK(route.back() == planned.back());
+  for (const Pose2& q : route) {  // only headings change: every pose is at a planned waypoint
+    bool at_waypoint = false;
+    for (const Pose2& w : planned) at_waypoint = at_waypoint || (q.x == w.x && q.y == w.y);
+    CHECK(at_waypoint);
+  }
+  // Without step limits nothing changes.
+  std::vector<Pose2> as_planned = planned;
+  CHECK(RoutePlanner<TestType>(b, v, room).choose_headings(as_planned) == 0);
+  CHECK(as_planned == planned);
+}
+
 // From a table to the table behind the robot: at the first only the short turn fits (to walk
 // away backwards), at the second only the robot facing it (forwards); one facing walk serves both
 // only if it turns a little further out, where the volume turns both ways.

@@ -391,9 +391,96 @@ class RoutePlanner {
     }
     double after = 0;
     for (std::size_t k = 1; k < out.size(); ++k) after += steps(out[k - 1], out[k]);
-    if (!(after < before) || !check_route(out)) return 0;
-    route.assign(out.begin(), out.end());
-    return before - after;
+    if (after < before && check_route(out)) route.assign(out.begin(), out.end());
+    choose_headings(route);
+    return before - route_steps(route);
+  }
+
+  /// Keeps where a route's waypoints are and chooses the heading the robot has at each interior
+  /// one, arriving and leaving (a turn on the spot between them): its planned heading, or facing
+  /// along the segment before or after it, or straight away from either, whichever walk takes the
+  /// fewest steps and passes the edge check. A route's headings come from RRT-connect's random
+  /// samples through the shortcuts: walk_forward replaces a segment by a facing walk only where
+  /// the straight line fits, so an arc round a table's corner kept them, and a robot then turned
+  /// 140 degrees one way and back while going round it. Shortest path over the candidates
+  /// (Viterbi) with the edges checked lazily: only those of the best walk so far, an invalid one
+  /// struck out and the walk found again, so the planned headings (valid) bound the answer.
+  /// Returns the steps saved; 0 and `route` as it was without step limits or when it does not
+  /// pass the check.
+  double choose_headings(std::vector<Pose2>& route) {
+    Impl& m = *impl_;
+    const RouteParams& p = params_;
+    if (!(p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0) || route.size() < 3 ||
+        !check_route(route))
+      return 0;
+    const std::size_t n = route.size();
+    // Layers: the start; each interior waypoint twice (arriving, leaving); the end. Candidate 0 of
+    // every layer is the planned heading.
+    constexpr std::size_t K = 5;
+    const std::size_t layers = 2 * (n - 2) + 2;
+    std::vector<std::array<double, K>> yaw(layers);
+    std::vector<std::size_t> count(layers, 1), at(layers);
+    for (std::size_t l = 0; l < layers; ++l) at[l] = l == 0 ? 0 : l + 1 == layers ? n - 1 : (l + 1) / 2;
+    for (std::size_t l = 0; l < layers; ++l) {
+      const Pose2& q = route[at[l]];
+      yaw[l][0] = q.yaw;
+      if (l == 0 || l + 1 == layers) continue;  // the ends keep their headings
+      const Pose2& prev = route[at[l] - 1];
+      const Pose2& next = route[at[l] + 1];
+      for (const Pose2* e : {&prev, &next}) {
+        if (std::hypot(q.x - e->x, q.y - e->y) < 1e-9) continue;  // a turn on the spot: no direction
+        const double h = e == &prev ? std::atan2(q.y - prev.y, q.x - prev.x) : std::atan2(next.y - q.y, next.x - q.x);
+        for (const double c : {h, wrap_angle(h + pi)}) {
+          bool fresh = true;
+          for (std::size_t i = 0; i < count[l]; ++i) fresh = fresh && std::abs(angle_difference(yaw[l][i], c)) > 1e-6;
+          if (fresh) yaw[l][count[l]++] = c;
+        }
+      }
+    }
+    const auto pose = [&](std::size_t l, std::size_t c) { return Pose2{route[at[l]].x, route[at[l]].y, yaw[l][c]}; };
+    // Edge (l, a) -> (l + 1, b): 0 unknown, 1 valid, 2 invalid.
+    std::vector<std::array<std::array<char, K>, K>> known(layers);
+    for (auto& e : known)
+      for (auto& row : e) row.fill(0);
+    for (std::size_t l = 0; l + 1 < layers; ++l) known[l][0][0] = 1;  // the planned route passes the check
+    std::vector<std::array<double, K>> cost(layers);
+    std::vector<std::array<std::size_t, K>> back(layers);
+    std::vector<std::size_t> best(layers);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const double before = route_steps(route);
+    for (int round = 0; round < 64; ++round) {
+      for (auto& c : cost) c.fill(inf);
+      cost[0][0] = 0;
+      for (std::size_t l = 0; l + 1 < layers; ++l)
+        for (std::size_t a = 0; a < count[l]; ++a) {
+          if (!(cost[l][a] < inf)) continue;
+          for (std::size_t b = 0; b < count[l + 1]; ++b) {
+            if (known[l][a][b] == 2) continue;
+            const double c = cost[l][a] + steps(pose(l, a), pose(l + 1, b));
+            if (c < cost[l + 1][b]) cost[l + 1][b] = c, back[l + 1][b] = a;
+          }
+        }
+      best[layers - 1] = 0;
+      for (std::size_t l = layers - 1; l > 0; --l) best[l - 1] = back[l][best[l]];
+      bool all_valid = true;
+      for (std::size_t l = 0; l + 1 < layers; ++l) {
+        char& k = known[l][best[l]][best[l + 1]];
+        if (k == 0) k = m.validator.check_motion(pose(l, best[l]), pose(l + 1, best[l + 1])) ? 1 : 2;
+        if (k == 2) all_valid = false;
+      }
+      if (!all_valid) continue;
+      if (!(cost[layers - 1][0] < before)) return 0;
+      std::vector<Pose2>& out = m.walked;
+      out.assign(1, route.front());
+      for (std::size_t l = 1; l < layers; ++l) {
+        const Pose2 q = pose(l, best[l]);
+        if (steps(out.back(), q) > 0 || l + 1 == layers) out.push_back(q);
+      }
+      if (steps(out[out.size() - 2], out.back()) == 0 && out.size() > 2) out.erase(out.end() - 2);
+      route.assign(out.begin(), out.end());
+      return before - cost[layers - 1][0];
+    }
+    return 0;  // too many edges struck out: the route as planned
   }
 
   /// The footstep planner's centre increments over `route` (walking/footsteps.hpp); 0 without
