@@ -316,3 +316,28 @@ TEST_CASE("blocks: the same plan on 1 and 2 threads (JVRC-1), and 0 threads refu
   CHECK_THROWS_WITH(humanoid::plan_scenario<backends::FclBackend>(robot, sc, options),
                     Catch::Contains("PlannerOptions::threads must be in [1, 64], not 0"));
 }
+
+// Anytime improvement (PlannerOptions::optimize): the searches under the cost bound, then the walks
+// of the best task plan planned again; each plan kept only when it takes less time to carry out,
+// and the one returned passes the validator.
+TEST_CASE("blocks: --optimize returns a plan no slower to carry out than the first, and valid", "[humanoid][plan][optimize]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  humanoid::PlannerOptions options;
+  options.seed = 1;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  options.optimize = 3.0;
+  const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
+  INFO("reason: " << out.plan.reason);
+  REQUIRE(out.solved());
+  REQUIRE(!out.improvements.empty());
+  for (std::size_t i = 1; i < out.improvements.size(); ++i) {
+    CHECK(out.improvements[i].execution_time_s < out.improvements[i - 1].execution_time_s);
+    CHECK(out.improvements[i].seconds >= out.improvements[i - 1].seconds);
+  }
+  REQUIRE(out.plan.stats.execution_time_s.has_value());
+  CHECK(*out.plan.stats.execution_time_s == out.improvements.back().execution_time_s);
+  CHECK(*out.plan.stats.execution_time_s <= out.improvements.front().execution_time_s);
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(test::drchubo_robot(), sc, out.plan);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
+  CHECK(report.valid());
+}

@@ -19,6 +19,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -589,13 +590,14 @@ class HumanoidGeometry {
 
   /// A route of the final plan, shortened (RoutePlanner::shorten: straight where it can be) and
   /// planned again from end to end in the world as it is then (`fields_on`, the held object's
-  /// volume when holding) by RRT-connect and its shortcuts, up to `tries` times (not once the walk
-  /// is within a fifth of turning, walking straight and turning), each walked facing where it goes
+  /// volume when holding) by RRT-connect and its shortcuts, up to `tries` times (with
+  /// `until_near_straight`, not once the walk is within a fifth of turning, walking straight and
+  /// turning), each walked facing where it goes
   /// (RoutePlanner::walk_forward); the one with the fewest footstep increments is returned. A
   /// search route came through the star roadmap's centre, or was planned with other fields on, so
   /// it may go round an obstacle the long way.
   std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
-                             Rng& rng, int tries = 2) {
+                             Rng& rng, int tries = 2, bool until_near_straight = true) {
     if (route.size() < 2) return route;
     in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) {
       planner.shorten(route, rng);
@@ -606,7 +608,7 @@ class HumanoidGeometry {
       const double along = std::atan2(b.y - a.y, b.x - a.x);
       const double straight = planner.route_steps({a, Pose2{a.x, a.y, along}, Pose2{b.x, b.y, along}, b});
       std::vector<Pose2> alt;
-      for (int k = 0; k < tries && best > 1.2 * straight; ++k) {
+      for (int k = 0; k < tries && (!until_near_straight || best > 1.2 * straight); ++k) {
         const walking::RouteResult r =
             planner.plan(route.front(), route.back(), StopCondition::after_iterations(params_.route_iterations), rng, alt);
         if (!r.solved()) continue;
@@ -614,10 +616,19 @@ class HumanoidGeometry {
         planner.walk_forward(alt);
         if (const double c = planner.route_steps(alt); c < best) best = c, route = alt;
       }
+      if (remember_walks_) {  // the fewest-step walk between these ends in this world so far
+        auto [it, fresh] = best_walks_.try_emplace(WalkKey{a.x, a.y, a.yaw, b.x, b.y, b.yaw, holding, holding ? grasp : 0, fields_on}, route);
+        if (!fresh && planner.route_steps(it->second) < best) route = it->second;
+        else it->second = route;
+      }
       return true;
     });
     return route;
   }
+  /// reroute() keeps the walk of fewest steps it found between two poses in one world (fields,
+  /// held object) and answers with it when a new one is no better (the anytime phase that plans
+  /// the walks of one task plan again and again, PlannerOptions::optimize).
+  void remember_walks(bool on) { remember_walks_ = on; }
 
   // --- lazy tests (humanoid/lazy_tests.hpp) -----------------------------------------------
   bool may_touch(const Manipulation& m, std::size_t object) const { return humanoid::may_touch(sc_, m, object); }
@@ -994,6 +1005,9 @@ class HumanoidGeometry {
   std::map<std::vector<bool>, DiscReach> disc_reach_;  // per field state
   std::set<std::array<std::size_t, 3>> no_way_around_;  // (from, to, grasp): the fields cannot be avoided
   bool fields_set_by_state_ = false;
+  using WalkKey = std::tuple<double, double, double, double, double, double, bool, std::size_t, std::vector<bool>>;
+  std::map<WalkKey, std::vector<Pose2>> best_walks_;  // remember_walks
+  bool remember_walks_ = false;
   bool lazy_allowed_ = true;  ///< false while sample_manipulation_among plans after the search  ///< world_.with_fields holds one state's fields (deferred), not all of them
 };
 

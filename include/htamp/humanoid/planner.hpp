@@ -88,6 +88,11 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
 
   // Walk a task plan: the state before each step tells which fields are on (for deferred routes
   // and footsteps); every step becomes its io::Plan entry. Empty on success, else the failure.
+  // How hard build() plans each walk again (HumanoidGeometry::reroute): two fresh RRT-connect
+  // routes unless within a fifth of turning, walking straight and turning; the anytime phase
+  // that improves the walks (below) asks for more.
+  int reroute_tries = 2;
+  bool reroute_until_near_straight = true;
   const auto build = [&](const TaskPlan& tp, io::Plan& into) -> std::string {
     into.actions.clear();
     into.footsteps.clear();
@@ -190,7 +195,8 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
       const bool holding = spec.template_id == move_holding_template;
       const Route& route = rec.routes[spec.args[holding ? 4 : 2].id];
       std::vector<Pose2>& walked = *io::route_of(into.actions[k]);
-      walked = geo.reroute(std::move(walked), holding, route.grasp, fields_on_before(first_step[k]), rng);
+      walked = geo.reroute(std::move(walked), holding, route.grasp, fields_on_before(first_step[k]), rng, reroute_tries,
+                           reroute_until_near_straight);
     }
     // Footsteps: the paper's post-processing, for the final plan's routes only.
     const Clock::time_point tf = Clock::now();
@@ -315,9 +321,13 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
     ap.progress_every = 0;
     double bound = result.bound_cost;
     std::size_t expansions = result.stats.expansions;
-    while (!anytime.should_stop()) {
+    std::optional<task::HbfResult<Value>> improved;  // the search result behind `plan`, once replaced
+    // A quarter of the budget to searching (a search under the bound that finds nothing cheaper runs to
+    // its end), the rest to the walks (below).
+    const StopCondition searching = anytime.with_budget(0.25 * options.optimize);
+    while (!searching.should_stop()) {
       ap.cost_bound = bound;
-      const auto again = task::plan_hbf(domain, ap, rng, anytime, {});
+      auto again = task::plan_hbf(domain, ap, rng, searching, {});
       expansions += again.stats.expansions;
       if (!again.solved()) break;  // out of time, or nothing cheaper under the bound
       bound = std::min(bound, again.bound_cost);
@@ -328,6 +338,30 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
         plan = std::move(candidate);
         keep(r);
         out.search = again.stats;
+        out.improvements.push_back({seconds_since(t0), *plan.stats.execution_time_s, plan.actions.size()});
+        improved = std::move(again);
+      }
+    }
+    // What is left of the budget goes to the walks of the best plan's task plan: it is made again
+    // with every walk planned afresh eight times (each kept at its fewest footsteps) and action
+    // elimination drawn again (each walk the fewest-step one found between its ends so far), and
+    // kept when it takes less time to carry out. Walking is most of
+    // the execution time, and a search under the cost bound ends once no cheaper task plan is
+    // found, often within the first second.
+    reroute_tries = 8;
+    reroute_until_near_straight = false;
+    geo.remember_walks(true);
+    const task::HbfResult<Value>& best = improved ? *improved : result;
+    for (int failures = 0; !anytime.should_stop() && failures < 8;) {
+      io::Plan candidate = plan;
+      const Realized r = realize(best, candidate);
+      if (!r.failure.empty()) {
+        ++failures;
+        continue;
+      }
+      if (*candidate.stats.execution_time_s < *plan.stats.execution_time_s) {
+        plan = std::move(candidate);
+        keep(r);
         out.improvements.push_back({seconds_since(t0), *plan.stats.execution_time_s, plan.actions.size()});
       }
     }

@@ -398,8 +398,8 @@ class RoutePlanner {
 
   /// Keeps where a route's waypoints are and chooses the heading the robot has at each interior
   /// one, arriving and leaving (a turn on the spot between them): its planned heading, or facing
-  /// along the segment before or after it, or straight away from either, whichever walk takes the
-  /// fewest steps and passes the edge check. A route's headings come from RRT-connect's random
+  /// along the segment before or after it or halfway between the two, or straight away from any of
+  /// those, whichever walk takes the fewest steps and passes the edge check. A route's headings come from RRT-connect's random
   /// samples through the shortcuts: walk_forward replaces a segment by a facing walk only where
   /// the straight line fits, so an arc round a table's corner kept them, and a robot then turned
   /// 140 degrees one way and back while going round it. Shortest path over the candidates
@@ -416,7 +416,7 @@ class RoutePlanner {
     const std::size_t n = route.size();
     // Layers: the start; each interior waypoint twice (arriving, leaving); the end. Candidate 0 of
     // every layer is the planned heading.
-    constexpr std::size_t K = 5;
+    constexpr std::size_t K = 7;
     const std::size_t layers = 2 * (n - 2) + 2;
     std::vector<std::array<double, K>> yaw(layers);
     std::vector<std::size_t> count(layers, 1), at(layers);
@@ -427,9 +427,15 @@ class RoutePlanner {
       if (l == 0 || l + 1 == layers) continue;  // the ends keep their headings
       const Pose2& prev = route[at[l] - 1];
       const Pose2& next = route[at[l] + 1];
+      std::array<double, 3> headings{};
+      std::size_t nh = 0;
       for (const Pose2* e : {&prev, &next}) {
         if (std::hypot(q.x - e->x, q.y - e->y) < 1e-9) continue;  // a turn on the spot: no direction
-        const double h = e == &prev ? std::atan2(q.y - prev.y, q.x - prev.x) : std::atan2(next.y - q.y, next.x - q.x);
+        headings[nh++] = e == &prev ? std::atan2(q.y - prev.y, q.x - prev.x) : std::atan2(next.y - q.y, next.x - q.x);
+      }
+      if (nh == 2) headings[nh++] = wrap_angle(headings[0] + 0.5 * angle_difference(headings[0], headings[1]));
+      for (std::size_t hi = 0; hi < nh; ++hi) {
+        const double h = headings[hi];
         for (const double c : {h, wrap_angle(h + pi)}) {
           bool fresh = true;
           for (std::size_t i = 0; i < count[l]; ++i) fresh = fresh && std::abs(angle_difference(yaw[l][i], c)) > 1e-6;
