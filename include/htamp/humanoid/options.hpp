@@ -141,9 +141,10 @@ struct PlannerOptions {
   const std::atomic<bool>* cancel = nullptr;  ///< set from another thread to stop
   task::HbfProgressCallback progress;         ///< called every `progress_every` expansions
   std::size_t progress_every = 1;
-  /// Anytime improvement: seconds to keep searching after the first plan for plans that take less
-  /// time to carry out (0: return the first plan). Within `time_limit`. The plan then depends on
-  /// how fast the machine is, not only on the seed.
+  /// Anytime improvement: seconds to keep improving after the first plan, for plans that take less
+  /// time to carry out (0: return the first plan): a quarter searching again under a cost bound,
+  /// the rest planning the best task plan's walks again (docs/humanoid.md, Anytime improvement).
+  /// Within `time_limit`. The plan then depends on how fast the machine is, not only on the seed.
   double optimize = 0;
   /// Action elimination after the search (drop_needless_actions, humanoid/shorten.hpp): how often
   /// a Pick or Place whose motion meets an object that now stays where it was is drawn again;
