@@ -204,8 +204,9 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
   # One plan file whatever the thread count (the puzzle: the most constrained RRT-connect calls).
   add_test(NAME cli/threads_same_plan
            COMMAND ${CMAKE_COMMAND} -DPLAN=$<TARGET_FILE:htamp-plan>
-                   -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/puzzle.json -DSEED=3
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/threads_same_plan.cmake)
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/scenarios/puzzle.json "-DARGS=--seed;3"
+                   "-DARGS_1=--threads;1" "-DARGS_2=--threads;2"
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_seed_same_plan.cmake)
   set_tests_properties(cli/threads_same_plan PROPERTIES TIMEOUT 300)
 endif()
 

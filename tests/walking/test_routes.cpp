@@ -76,6 +76,12 @@ void furnish(B& b) {
   b.add_object("crate", col::Box{Vector3(0.8, 1.6, 1.0)}, at(4.0, 2.5, 0.5));
 }
 const RoomBounds room{0, 8, 0, 5};
+// The DRC-HUBO's footstep limits (its FootstepParams), for walk_forward and choose_headings.
+RouteParams drchubo_step_limits() {
+  RouteParams rp;
+  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  return rp;
+}
 
 }  // namespace
 
@@ -165,8 +171,7 @@ TEMPLATE_TEST_CASE("a route walked sideways in the open is walked facing along i
   TestType b;
   furnish(b);
   const WalkingVolume& v = drchubo_volume();
-  RouteParams rp;
-  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  const RouteParams rp = drchubo_step_limits();
   RoutePlanner<TestType> planner(b, v, room, rp);
   const Pose2 from{0.8, 2.5, pi / 2}, to{3.0, 2.5, pi / 2};  // 2.2 m to the robot's right: 88 sidesteps
   std::vector<Pose2> route{from, to};
@@ -194,8 +199,7 @@ TEMPLATE_TEST_CASE("a route's twisted headings are chosen again for the fewest s
   TestType b;
   furnish(b);
   const WalkingVolume& v = drchubo_volume();
-  RouteParams rp;
-  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  const RouteParams rp = drchubo_step_limits();
   RoutePlanner<TestType> planner(b, v, room, rp);
   std::vector<Pose2> route{{0.5, 2.5, 0.0}, {1.1, 2.9, 2.4}, {1.8, 3.0, -2.0}, {2.4, 2.6, 1.5}, {3.0, 2.5, 0.0}};
   REQUIRE(planner.check_route(route));
@@ -229,8 +233,7 @@ TEMPLATE_TEST_CASE("a walk between two tables facing each other turns where it c
   b.add_object("table_a", col::Box{Vector3(0.6, 1.2, 0.8)}, at(4.8, 2.5, 0.4));
   b.add_object("table_b", col::Box{Vector3(0.6, 1.2, 0.8)}, at(1.2, 2.5, 0.4));
   const WalkingVolume v = slab_volume(0.5, 0.9);  // half-diagonal 0.51 m: turning round needs that
-  RouteParams rp;
-  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  const RouteParams rp = drchubo_step_limits();
   RoutePlanner<TestType> planner(b, v, room, rp);
   const Pose2 from{4.2, 2.5, 0.0}, to{1.8, 2.5, pi};  // each 0.05 m from its table, facing it
   std::vector<Pose2> route{from, to};
@@ -260,8 +263,7 @@ TEMPLATE_TEST_CASE("a long segment that turns as it goes is walked facing along 
   b.add_object("table", col::Box{Vector3(1.0, 0.6, 0.85)}, at(2.0, 1.8, 0.425));
   const RoomBounds hall{-3, 3, -2.5, 2.5};
   const WalkingVolume v = slab_volume(0.651, 0.906);  // the DRC-HUBO's walk-ready extent
-  RouteParams rp;
-  rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
+  const RouteParams rp = drchubo_step_limits();
   RoutePlanner<TestType> planner(b, v, hall, rp);
   const Pose2 from{2.3114, 1.1262, 1.7226}, to{0.6727, -1.8321, -0.7443};
   std::vector<Pose2> route{from, {2.1141, 0.7574, 2.371}, {1.9574, 0.4895, 2.524}, {0.7656, -1.5084, -0.293}, to};
@@ -306,9 +308,7 @@ TEMPLATE_TEST_CASE("a passage narrower than the volume's width is passed sideway
   CHECK(in_gap > 0);
 
   SECTION("walked forward where it can be, the passage is still passed sideways") {
-    RouteParams rp;
-    rp.forward_step = 0.15, rp.backward_step = 0.12, rp.lateral_step = 0.025, rp.turn_step = 0.2;
-    RoutePlanner<TestType> walker(b, v, small, rp);
+    RoutePlanner<TestType> walker(b, v, small, drchubo_step_limits());
     walker.walk_forward(route);
     require_route_clear(b, v, small, route);
     CHECK(route.front() == from);

@@ -15,6 +15,26 @@
 
 namespace htamp::plan {
 
+/// The equal steps n = ceil(d / resolution) of an edge of length d; below 2 (also for NaN) it has
+/// no interior states.
+inline std::size_t edge_steps(double d, double resolution) {
+  const double steps = std::ceil(d / resolution);
+  return steps > 1 ? static_cast<std::size_t>(steps) : 1;
+}
+
+/// Calls visit(i) for the interior states i / n of an edge of n steps, i in [1, n), in bisection
+/// order (strides n/2, n/4, ... coarse to fine: each i has one largest power-of-two divisor, so
+/// each is visited once) until visit returns false; then false.
+template <class Visit>
+bool for_each_in_bisection_order(std::size_t n, Visit&& visit) {
+  std::size_t stride = 1;
+  while (stride * 2 < n) stride *= 2;  // largest power of two below n
+  for (; stride >= 1; stride /= 2)
+    for (std::size_t i = stride; i < n; i += 2 * stride)
+      if (!visit(i)) return false;
+  return true;
+}
+
 /// Checks the geodesic a->b at n = ceil(d(a, b) / resolution) equal steps: first b, then the
 /// interior states i/n in bisection order (strides n/2, n/4, ... coarse to fine), so an obstacle
 /// across the edge is met after a few checks instead of after a sweep from a. Allocation-free.
@@ -36,20 +56,11 @@ class DiscreteMotionValidator {
 
   bool check_motion(const State& a, const State& b) {
     if (!is_valid(b)) return false;
-    const double d = space_->distance(a, b);
-    const double steps = std::ceil(d / resolution_);
-    if (!(steps > 1)) return true;  // also false for NaN: no interior states
-    const auto n = static_cast<std::size_t>(steps);
-    std::size_t stride = 1;
-    while (stride * 2 < n) stride *= 2;  // largest power of two below n
-    // Each i in [1, n) has one largest power-of-two divisor, so each is visited once.
-    for (; stride >= 1; stride /= 2) {
-      for (std::size_t i = stride; i < n; i += 2 * stride) {
-        space_->interpolate(a, b, static_cast<double>(i) / static_cast<double>(n), scratch_);
-        if (!is_valid(scratch_)) return false;
-      }
-    }
-    return true;
+    const std::size_t n = edge_steps(space_->distance(a, b), resolution_);
+    return for_each_in_bisection_order(n, [&](std::size_t i) {
+      space_->interpolate(a, b, static_cast<double>(i) / static_cast<double>(n), scratch_);
+      return is_valid(scratch_);
+    });
   }
 
   double resolution() const { return resolution_; }
@@ -107,15 +118,12 @@ class TeamMotionValidator {
 
   bool check_motion(const State& a, const State& b) {
     if (!is_valid(b)) return false;
-    const double d = space_->distance(a, b);
-    const double steps = std::ceil(d / resolution_);
-    if (!(steps > 1)) return true;  // also false for NaN: no interior states
-    const auto n = static_cast<std::size_t>(steps);
+    const std::size_t n = edge_steps(space_->distance(a, b), resolution_);
     order_.clear();
-    std::size_t stride = 1;
-    while (stride * 2 < n) stride *= 2;
-    for (; stride >= 1; stride /= 2)
-      for (std::size_t i = stride; i < n; i += 2 * stride) order_.push_back(i);
+    for_each_in_bisection_order(n, [&](std::size_t i) {
+      order_.push_back(i);
+      return true;
+    });
     const std::size_t m = order_.size(), workers = team_ ? team_->size() : 1;
     const double dn = static_cast<double>(n);
     const std::size_t serial = workers == 1 || m < serial_checks_ + min_parallel_ ? m : serial_checks_;

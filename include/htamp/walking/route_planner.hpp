@@ -302,9 +302,7 @@ class RoutePlanner {
   double walk_forward(std::vector<Pose2>& route) {
     Impl& m = *impl_;
     const RouteParams& p = params_;
-    if (!(p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0) || route.size() < 2 ||
-        !check_route(route))
-      return 0;
+    if (!has_step_limits() || route.size() < 2 || !check_route(route)) return 0;
     // A long segment that turns as it goes is walked partly sideways, and where the volume cannot
     // turn near its ends (a doorway, a table) no facing walk replaces it whole: it is cut into
     // pieces of at most `piece` metres at poses on it (already checked), so that the walk can
@@ -409,10 +407,7 @@ class RoutePlanner {
   /// pass the check.
   double choose_headings(std::vector<Pose2>& route) {
     Impl& m = *impl_;
-    const RouteParams& p = params_;
-    if (!(p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0) || route.size() < 3 ||
-        !check_route(route))
-      return 0;
+    if (!has_step_limits() || route.size() < 3 || !check_route(route)) return 0;
     const std::size_t n = route.size();
     // Layers: the start; each interior waypoint twice (arriving, leaving); the end. Candidate 0 of
     // every layer is the planned heading.
@@ -492,8 +487,7 @@ class RoutePlanner {
   /// The footstep planner's centre increments over `route` (walking/footsteps.hpp); 0 without
   /// step limits (RouteParams).
   double route_steps(const std::vector<Pose2>& route) const {
-    const RouteParams& p = params_;
-    if (!(p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0)) return 0;
+    if (!has_step_limits()) return 0;
     double n = 0;
     for (std::size_t k = 1; k < route.size(); ++k) n += steps(route[k - 1], route[k]);
     return n;
@@ -523,6 +517,10 @@ class RoutePlanner {
   }
 
  private:
+  bool has_step_limits() const {
+    const RouteParams& p = params_;
+    return p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0;
+  }
   /// The cheapest walk from a to b facing along the straight line between them (or straight away
   /// from it): turn where the volume can near a, walk, turn back near b (turn_points); fewer steps
   /// than `bound` or infinity. `check_line`: the straight line a -> b is not a planned segment, so

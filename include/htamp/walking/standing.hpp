@@ -350,16 +350,13 @@ class StandingPlanner {
   }
   // The fallback planner's check of state s on worker w: projected from template_ (q_from).
   bool check_state(const State& s, std::size_t w) {
-    if (w == 0) {
-      q_ = template_;
-      return project_state(s, q_) && valid_projected(q_);
-    }
-    Helper& h = helpers_[w - 1];
-    ++h.projections;
-    h.q = template_;
-    return write_state(s, h.q) && h.proj.project(h.q) && h.proj.check_projected(h.q).ok() &&
-           collision_free(h.proj.data());
+    FeetFixedProjector<Leg>& proj = w == 0 ? proj_ : helpers_[w - 1].proj;
+    VectorX& q = w == 0 ? q_ : helpers_[w - 1].q;
+    ++(w == 0 ? projections_ : helpers_[w - 1].projections);
+    q = template_;
+    return write_state(s, q) && proj.project(q) && proj.check_projected(q).ok() && collision_free(proj.data());
   }
+
   std::string why(const Eigen::Ref<const VectorX>& q) {
     const ik::StanceReport rep = proj_.check(q);
     if (!rep.ok()) return rep.describe();
