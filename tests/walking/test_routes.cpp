@@ -276,6 +276,35 @@ TEMPLATE_TEST_CASE("a long segment that turns as it goes is walked facing along 
   INFO("steps " << before << " -> " << planner.route_steps(route));
   CHECK(planner.route_steps(route) < 0.65 * before);
 }
+// A stance in the 1.1 m gap between a wall and a table, facing the table: the DRC-HUBO's volume
+// fits there facing it or turned square, not in between (its half-diagonal is 0.56 m), so it
+// leaves by stepping straight sideways to where it can turn: past the table's corner, on the
+// nearer side.
+TEMPLATE_TEST_CASE("a stance in a gap it fits only facing one way is left sideways to where it can turn",
+                   "[walking][route]", backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  b.add_object("table", col::Box{Vector3(0.6, 1.2, 0.85)}, at(-1.6, 0.0, 0.425));
+  const RoomBounds hall{-3, 3, -2.5, 2.5};
+  const WalkingVolume v = slab_volume(0.651, 0.906);
+  RoutePlanner<TestType> planner(b, v, hall, drchubo_step_limits());
+  const Pose2 stance{-2.40, -0.31, 0.0};
+  REQUIRE(planner.is_valid(stance));
+  CHECK_FALSE(planner.is_valid({stance.x, stance.y, pi / 4}));
+  const std::optional<Pose2> out = planner.turning_room(stance, 1.0);
+  REQUIRE(out.has_value());
+  CHECK(out->x == Approx(stance.x));
+  CHECK(out->yaw == stance.yaw);
+  CHECK(out->y < -0.6);  // past the table's corner (-1.9, -0.6)
+  CHECK(out->y > -1.0);  // the first such pose, 5 cm apart
+  for (int k = 0; k < 8; ++k) CHECK(planner.is_valid({out->x, out->y, k * pi / 4}));
+  CHECK(planner.check_route({stance, *out}));
+  require_route_clear(b, v, hall, {stance, *out});
+  // Where it can turn it stays; with too little reach there is no way out.
+  const Pose2 open{0.0, 0.0, 0.3};
+  CHECK(planner.turning_room(open, 1.0) == std::optional<Pose2>(open));
+  CHECK_FALSE(planner.turning_room(stance, 0.3).has_value());
+}
+
 TEMPLATE_TEST_CASE("a passage narrower than the volume's width is passed sideways", "[walking][route]",
                    backends::PrimitiveBackend, backends::FclBackend) {
   TestType b;

@@ -616,6 +616,22 @@ class HumanoidGeometry {
         planner.walk_forward(alt);
         if (const double c = planner.route_steps(alt); c < best) best = c, route = alt;
       }
+      // An end in a gap that the volume fits only facing one way: stepped straight out of it to
+      // where it can turn (RoutePlanner::turning_room), and the walk planned between those poses.
+      const std::optional<Pose2> out = planner.turning_room(a, params_.turning_room_reach);
+      const std::optional<Pose2> in = planner.turning_room(b, params_.turning_room_reach);
+      const auto moved = [](const std::optional<Pose2>& q, const Pose2& p) { return q && (q->x != p.x || q->y != p.y); };
+      if (moved(out, a) || moved(in, b)) {
+        const Pose2 s = out ? *out : a, e = in ? *in : b;
+        const walking::RouteResult r = planner.plan(s, e, StopCondition::after_iterations(params_.route_iterations), rng, alt);
+        if (r.solved()) {
+          planner.shorten(alt, rng);
+          if (moved(out, a)) alt.insert(alt.begin(), a);
+          if (moved(in, b)) alt.push_back(b);
+          planner.walk_forward(alt);
+          if (const double c = planner.route_steps(alt); c < best && planner.check_route(alt)) best = c, route = alt;
+        }
+      }
       if (remember_walks_) {  // the fewest-step walk between these ends in this world so far
         auto [it, fresh] = best_walks_.try_emplace(WalkKey{a.x, a.y, a.yaw, b.x, b.y, b.yaw, holding, holding ? grasp : 0, fields_on}, route);
         if (!fresh && planner.route_steps(it->second) < best) route = it->second;

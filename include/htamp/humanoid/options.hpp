@@ -79,6 +79,10 @@ struct GeometryParams {
   /// Whether the robot can face a table edge is probed with the walking volume's front this far
   /// out from the edge (m).
   double edge_probe_clearance = 0.125;
+  /// The final plan's walks: an end where the walking volume cannot turn on the spot is also
+  /// tried stepped straight back or sideways, at most this far (m), to where it can
+  /// (HumanoidGeometry::reroute, RoutePlanner::turning_room).
+  double turning_room_reach = 1.0;
   /// A pick's approach and a place's depart may bring the hand links into contact with the object
   /// only while the palm is within this of the grasp (m): the validator's contact reach less 1 cm.
   double contact_reach = 0.09;

@@ -214,6 +214,38 @@ class RoutePlanner {
     return plan::check_path(impl_->space, impl_->validator, route);
   }
 
+  /// The nearest pose, straight behind `at` or to either side of it at its heading and at most
+  /// `reach` metres away, where the volume can turn on the spot (it stands at every eighth of a
+  /// turn), with the straight motion there passing the edge check: `at` itself when it can turn
+  /// where it stands; nullopt when there is none. A stance in a gap that the volume fits only
+  /// facing one way (between a table and a wall) is left this way, and walked from there facing
+  /// along the route: an arc out of the gap that turns as it goes is walked sideways, and turns
+  /// back.
+  std::optional<Pose2> turning_room(const Pose2& at, double reach) {
+    constexpr double step = 0.05;  // m between the poses tried
+    const auto turns = [&](const Pose2& q) {
+      for (int k = 0; k < 8; ++k)
+        if (!is_valid(Pose2{q.x, q.y, wrap_angle(q.yaw + k * 0.25 * pi)})) return false;
+      return true;
+    };
+    if (turns(at)) return at;
+    const double c = std::cos(at.yaw), s = std::sin(at.yaw);
+    // Back, left, right: unit directions in the world.
+    const std::array<std::array<double, 2>, 3> dirs{{{-c, -s}, {-s, c}, {s, -c}}};
+    std::array<bool, 3> blocked{};
+    for (double d = step; d <= reach + 1e-9; d += step)
+      for (std::size_t k = 0; k < dirs.size(); ++k) {
+        if (blocked[k]) continue;
+        const Pose2 q{at.x + d * dirs[k][0], at.y + d * dirs[k][1], at.yaw};
+        if (!is_valid(q)) {
+          blocked[k] = true;
+          continue;
+        }
+        if (turns(q) && impl_->validator.check_motion(at, q)) return q;
+      }
+    return std::nullopt;
+  }
+
   const plan::SE2Space& space() const { return impl_->space; }
   const RouteParams& params() const { return params_; }
   double resolution() const { return params_.resolution; }
