@@ -52,9 +52,9 @@ humanoid::RouteStrategy strategy_of(const std::string& s) {
   std::exit(2);
 }
 
-/// A search control, optionally with its heuristic after a slash (else humanoid::default_heuristic:
-/// red-black for gbfs, h_FF for ehc): ehc, gbfs, gbfs/ff (h_FF alone), gbfs/ff+rb (h_FF and the
-/// red-black value taking turns), gbfs/rb.
+/// A search control, optionally with its heuristic after a slash (else humanoid::default_heuristics:
+/// h_FF and red-black taking turns for gbfs, h_FF for ehc): ehc, gbfs, gbfs/ff (h_FF alone),
+/// gbfs/ff+rb (h_FF and the red-black value taking turns), gbfs/rb (red-black alone).
 humanoid::PlannerOptions options_of(const std::string& search) {
   humanoid::PlannerOptions o;
   const std::size_t slash = search.find('/');
@@ -67,7 +67,11 @@ humanoid::PlannerOptions options_of(const std::string& search) {
   if (h == "ff") o.hbf.heuristic = task::HeuristicKind::FF, o.hbf.alternate_heuristic.reset();
   else if (h == "rb") o.hbf.heuristic = task::HeuristicKind::RedBlack, o.hbf.alternate_heuristic.reset();
   else if (h == "ff+rb") o.hbf.heuristic = task::HeuristicKind::FF, o.hbf.alternate_heuristic = task::HeuristicKind::RedBlack;
-  else if (h.empty()) o.hbf.heuristic = humanoid::default_heuristic(o.hbf.search), o.hbf.alternate_heuristic.reset();
+  else if (h.empty()) {
+    const humanoid::Heuristics d = humanoid::default_heuristics(o.hbf.search);
+    o.hbf.heuristic = d.heuristic;
+    o.hbf.alternate_heuristic = d.alternate;
+  }
   else ok = false;
   if (!ok) {
     std::fprintf(stderr, "bench_scenarios: unknown search \"%s\" (ehc or gbfs, optionally /ff, /rb or /ff+rb)\n", search.c_str());

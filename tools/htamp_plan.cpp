@@ -13,8 +13,8 @@
 // --lazy-standing on: a sampled manipulation whose straight standing path is blocked waits for
 // the search to apply it before its constrained RRT-connect runs (GeometryParams::lazy_standing,
 // off by default). --threads N: the standing trajectories' edge checks on N threads (1 to 64,
-// PlannerOptions::threads); the plan is the same for any N. --heuristic: by default h_FF with ehc and red-black with gbfs
-// (humanoid::default_heuristic).
+// PlannerOptions::threads); the plan is the same for any N. --heuristic: by default h_FF with ehc, and h_FF and red-black
+// taking turns with gbfs (humanoid::default_heuristics).
 // Exit status: 0 solved, 1 not solved (with the reason), 2 bad input (with the message).
 
 #include <charconv>
@@ -46,7 +46,7 @@ struct Args {
   htamp::task::SearchControl search = htamp::humanoid::PlannerOptions{}.hbf.search;
   htamp::task::HeuristicKind heuristic = htamp::humanoid::PlannerOptions{}.hbf.heuristic;
   std::optional<htamp::task::HeuristicKind> alternate = htamp::humanoid::PlannerOptions{}.hbf.alternate_heuristic;
-  bool heuristic_named = false;  // else humanoid::default_heuristic(search)
+  bool heuristic_named = false;  // else humanoid::default_heuristics(search)
   std::uint64_t seed = 1;
   double time_limit = 60;
   double optimize = 0;
@@ -154,7 +154,11 @@ Args parse(int argc, char** argv) {
     }
   }
   if (a.scenario.empty()) usage_error("no scenario file given");
-  if (!a.heuristic_named) a.heuristic = htamp::humanoid::default_heuristic(a.search);
+  if (!a.heuristic_named) {
+    const htamp::humanoid::Heuristics h = htamp::humanoid::default_heuristics(a.search);
+    a.heuristic = h.heuristic;
+    a.alternate = h.alternate;
+  }
   return a;
 }
 

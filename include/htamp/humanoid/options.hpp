@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -134,12 +135,15 @@ struct PlannerOptions {
   /// finds the detour over the middle table (docs/humanoid.md has the figures).
   /// A climb whose round expands `ehc_stall_expansions` states without a better h hands over to
   /// the deferred search with red-black (docs/humanoid.md, Search control: a plateau that new
-  /// samples never leave held a puzzle seed to the time limit).
+  /// samples never leave held a puzzle seed to the time limit). The deferred search re-queues a
+  /// state that can still sample at h + 0.5 per expansion (HbfParams' 1.0 left the puzzle's p90
+  /// at 3.5 s with h_FF and red-black taking turns, 0.5 gives 2.5 s over seeds 1-100).
   task::HbfParams hbf = [] {
     task::HbfParams p;
     p.search = task::SearchControl::EnforcedHillClimbing;
     p.ehc_stall_expansions = 2000;
     p.ehc_fallback_heuristic = task::HeuristicKind::RedBlack;
+    p.reexpansion_penalty = 0.5;
     return p;
   }();
   const std::atomic<bool>* cancel = nullptr;  ///< set from another thread to stop
@@ -159,14 +163,22 @@ struct PlannerOptions {
   GeometryParams geometry;
 };
 
-/// The heuristic htamp-plan and the benchmarks run each search control with when none is named:
-/// h_FF for enforced hill climbing, red-black (task.md) for the deferred search. h_FF believes a
-/// hand may hold a block and be empty at once, and the deferred search sits on that plateau of
-/// the puzzle (the bundled humanoid of the paper, seeds 1-20: h_FF 60 % solved, red-black 100 %); EHC's
-/// breadth-first rounds leave it with either, h_FF a little faster (docs/humanoid.md).
-/// PlannerOptions::hbf itself keeps HbfParams' default (h_FF) whatever the search control.
-inline task::HeuristicKind default_heuristic(task::SearchControl search) {
-  return search == task::SearchControl::DeferredBestFirst ? task::HeuristicKind::RedBlack : task::HeuristicKind::FF;
+/// The heuristics a search control runs with when none is named (htamp-plan, the benchmarks):
+/// h_FF for enforced hill climbing; for the deferred search h_FF and the red-black value taking
+/// turns (HbfParams::alternate_heuristic, task.md). h_FF believes a hand may hold a block and be
+/// empty at once, and the deferred search sat on that plateau of the puzzle with h_FF alone; with
+/// red-black alone it sat on others, where its value was far below the true distance (the
+/// bundled humanoid of the paper, seeds 1-20: h_FF 70 % solved, red-black 100 % with p90 3.6 s,
+/// both 100 % with p90 1.6 s; docs/humanoid.md). EHC's breadth-first rounds leave the plateau
+/// with either, h_FF a little faster. PlannerOptions::hbf itself keeps HbfParams' default (h_FF
+/// alone) whatever the search control.
+struct Heuristics {
+  task::HeuristicKind heuristic;
+  std::optional<task::HeuristicKind> alternate;
+};
+inline Heuristics default_heuristics(task::SearchControl search) {
+  if (search == task::SearchControl::DeferredBestFirst) return {task::HeuristicKind::FF, task::HeuristicKind::RedBlack};
+  return {task::HeuristicKind::FF, std::nullopt};
 }
 
 /// A plan the planner found on its way: the first, then each one that took less time to carry out.
