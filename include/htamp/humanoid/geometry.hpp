@@ -607,31 +607,24 @@ class HumanoidGeometry {
       const Pose2 a = route.front(), b = route.back();
       const double along = std::atan2(b.y - a.y, b.x - a.x);
       const double straight = planner.route_steps({a, Pose2{a.x, a.y, along}, Pose2{b.x, b.y, along}, b});
+      // A fresh RRT-connect walk s -> e (planned with the search's shortcuts: shortened in full),
+      // with the straight steps a -> s and e -> b where those differ, walked facing where it goes
+      // and kept when it takes fewer increments.
       std::vector<Pose2> alt;
-      for (int k = 0; k < tries && (!until_near_straight || best > 1.2 * straight); ++k) {
-        const walking::RouteResult r =
-            planner.plan(route.front(), route.back(), StopCondition::after_iterations(params_.route_iterations), rng, alt);
-        if (!r.solved()) continue;
-        planner.shorten(alt, rng);  // planned with the search's shortcuts: shortened in full
+      const auto try_walk = [&](const Pose2& s, const Pose2& e) {
+        if (!planner.plan(s, e, StopCondition::after_iterations(params_.route_iterations), rng, alt).solved()) return;
+        planner.shorten(alt, rng);
+        if (!(s == a)) alt.insert(alt.begin(), a);
+        if (!(e == b)) alt.push_back(b);
         planner.walk_forward(alt);
-        if (const double c = planner.route_steps(alt); c < best) best = c, route = alt;
-      }
+        if (const double c = planner.route_steps(alt); c < best && planner.check_route(alt)) best = c, route = alt;
+      };
+      for (int k = 0; k < tries && (!until_near_straight || best > 1.2 * straight); ++k) try_walk(a, b);
       // An end in a gap that the volume fits only facing one way: stepped straight out of it to
       // where it can turn (RoutePlanner::turning_room), and the walk planned between those poses.
-      const std::optional<Pose2> out = planner.turning_room(a, params_.turning_room_reach);
-      const std::optional<Pose2> in = planner.turning_room(b, params_.turning_room_reach);
-      const auto moved = [](const std::optional<Pose2>& q, const Pose2& p) { return q && (q->x != p.x || q->y != p.y); };
-      if (moved(out, a) || moved(in, b)) {
-        const Pose2 s = out ? *out : a, e = in ? *in : b;
-        const walking::RouteResult r = planner.plan(s, e, StopCondition::after_iterations(params_.route_iterations), rng, alt);
-        if (r.solved()) {
-          planner.shorten(alt, rng);
-          if (moved(out, a)) alt.insert(alt.begin(), a);
-          if (moved(in, b)) alt.push_back(b);
-          planner.walk_forward(alt);
-          if (const double c = planner.route_steps(alt); c < best && planner.check_route(alt)) best = c, route = alt;
-        }
-      }
+      const Pose2 s = planner.turning_room(a, params_.turning_room_reach).value_or(a);
+      const Pose2 e = planner.turning_room(b, params_.turning_room_reach).value_or(b);
+      if (!(s == a) || !(e == b)) try_walk(s, e);
       if (remember_walks_) {  // the fewest-step walk between these ends in this world so far
         auto [it, fresh] = best_walks_.try_emplace(WalkKey{a.x, a.y, a.yaw, b.x, b.y, b.yaw, holding, holding ? grasp : 0, fields_on}, route);
         if (!fresh && planner.route_steps(it->second) < best) route = it->second;
