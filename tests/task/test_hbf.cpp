@@ -142,6 +142,27 @@ TEST_CASE("An unsolvable continuous problem ends at the budget without a plan", 
   CHECK(r.stats.by_sampler.at("place in region").calls > 0);
 }
 
+TEST_CASE("A stalled deferred search starts again, the stall limit doubled each time", "[task][hbf][restart]") {
+  // The unsolvable problem of the previous test: h stops improving, so the search stalls.
+  auto w = toy::LineWorld::pick_place(2);
+  w.region_hi = w.region_lo + 0.5;
+  HbfParams params;
+  params.samples_per_evaluation = 8;
+  htamp::Rng rng(1);
+  const auto plain = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(150));
+  CHECK(plain.stats.restarts == 0);
+  // Stalls of 10, 20, 40 expansions fit in 150, one of 80 more does not.
+  params.restart_stall_expansions = 10;
+  htamp::Rng rng2(1);
+  const auto r = plan_hbf(w, params, rng2, htamp::StopCondition::after_iterations(150));
+  CHECK(r.status == Status::Stopped);
+  CHECK(r.stats.expansions == 150);
+  CHECK(r.stats.restarts >= 1);
+  CHECK(r.stats.restarts <= 3);
+  // Each restart evaluates the initial state again.
+  CHECK(r.stats.reexpansions >= r.stats.restarts);
+}
+
 TEST_CASE("Same seed, same plan", "[task][hbf][determinism]") {
   const auto w = toy::LineWorld::pick_place(3);
   const auto a = solve(w, SearchControl::DeferredBestFirst, 42);

@@ -154,6 +154,26 @@ TEST_CASE("Enforced hill climbing hands a stalled round to the deferred search, 
   CHECK(climb.stats.stalls == 0);
 }
 
+TEST_CASE("A deferred search started again after a stall still finds the detour, through its new tree",
+          "[task][hbf][restart]") {
+  const W w;
+  // h_FF's deferred search on the detour world stays on a plateau for a while (the test above); a
+  // stall limit of two expansions starts it again from the initial state, more than once. The
+  // plan comes from the last tree and replays.
+  HbfParams params;
+  params.search = SearchControl::DeferredBestFirst;
+  params.heuristic = HeuristicKind::FF;
+  params.restart_stall_expansions = 2;
+  htamp::Rng rng(1);
+  const auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
+  REQUIRE(r.solved());
+  const auto replay = replay_plan(w, r.plan);
+  CHECK(replay.valid);
+  CHECK(replay.reaches_goal);
+  CHECK(r.stats.restarts >= 1);
+  CHECK(r.plan.size() == detour_plan.size());
+}
+
 TEST_CASE("Red-black: the graph lists exactly the actions that assign a black variable, by id",
           "[task][heuristic][redblack]") {
   const W w;

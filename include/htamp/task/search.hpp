@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <queue>
@@ -82,6 +83,13 @@ struct HbfParams {
   std::optional<HeuristicKind> alternate_heuristic;
   /// Deferred search: a re-queued state's key is its h plus this times its expansion count.
   double reexpansion_penalty = 1.0;
+  /// Deferred search: after this many expansions in a row with neither h nor h2 better than the
+  /// best so far, start again from the initial state over the same graph, clearing the open lists
+  /// and the visited states, with the limit doubled for the next time (0: never). The keys of the
+  /// states queued early were computed from the few samples of then; a long stall means they
+  /// mislead, and every state evaluated again now sees the grown graph. Doubling keeps the search
+  /// complete (restarts against heavy-tailed run times: Gomes, Selman and Kautz, AAAI 1998).
+  std::size_t restart_stall_expansions = 0;
   /// The plan found loses its loops (`loop_free`): steps that bring the state back to one it had.
   bool drop_plan_loops = true;
   /// Call the progress callback every this many expansions (0: never).
@@ -98,6 +106,7 @@ struct HbfStats {
   std::size_t reexpansions = 0;
   std::size_t fallbacks = 0;     ///< enforced hill climbing: plateaus exhausted or stalled, finished by deferred GBFS
   std::size_t stalls = 0;        ///< of those, rounds that reached HbfParams::ehc_stall_expansions
+  std::size_t restarts = 0;      ///< deferred search started again (HbfParams::restart_stall_expansions)
   std::size_t generated = 0;     ///< new search states
   std::size_t duplicate_states = 0;
   std::size_t macros = 0;        ///< helpful macros proposed
@@ -488,6 +497,8 @@ class HbfSearch {
   //    the endless supply of new sampled states at its top;
   //  - with HbfParams::alternate_heuristic, every successor and the preferred ones by that value
   //    (`h2`), the latter boosted when h2 improves.
+  // With HbfParams::restart_stall_expansions, a stall that long starts the search again from the
+  // initial state, over the graph grown so far.
   HbfResult<Value> deferred_best_first() {
     struct Entry {
       double key;
@@ -560,10 +571,30 @@ class HbfSearch {
       }
     };
     double best_h = infinity, best_h2 = infinity;
-    visited.emplace(nodes_[0].state, 0);
-    push(0.0, 0.0, 0, 0, false, false);
+    // The start of the search, and again at each restart. The nodes of the abandoned tree stay
+    // (the new tree adds its own): only the lists and the visited states are forgotten.
+    const auto start = [&] {
+      open = Queue{};
+      preferred = Queue{};
+      open2 = Queue{};
+      preferred2 = Queue{};
+      types.clear();
+      visited.clear();
+      std::fill(std::begin(turns), std::end(turns), 0L);
+      best_h = best_h2 = infinity;
+      visited.emplace(nodes_[0].state, 0);
+      push(0.0, 0.0, 0, 0, false, false);
+    };
+    start();
+    std::size_t improved_at = stats_.expansions, stall_limit = params_.restart_stall_expansions;
     while (true) {
       if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
+      if (stall_limit > 0 && stats_.expansions - improved_at >= stall_limit) {
+        ++stats_.restarts;
+        stall_limit *= 2;
+        improved_at = stats_.expansions;
+        start();
+      }
       const std::optional<Entry> popped = pop();
       if (!popped) break;
       const Entry e = *popped;
@@ -578,6 +609,7 @@ class HbfSearch {
       const std::size_t k = ++nodes_[e.node].expansions;
       if (e.node == 0 && k == 1) stats_.initial_h = ev.h;
       stats_.best_h = std::min(stats_.best_h, ev.h);
+      if (ev.h < best_h || (alternate && ev.h2 < best_h2)) improved_at = stats_.expansions;
       if (ev.h < best_h) {
         if (best_h < infinity) turns[1] -= static_cast<long>(params_.preferred_boost);
         best_h = ev.h;
