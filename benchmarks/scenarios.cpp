@@ -36,6 +36,7 @@
 #include "htamp/robots/jvrc1/robot.hpp"
 #include "htamp/humanoid/validate.hpp"
 #include "htamp/io/scenario_file.hpp"
+#include "htamp/walking/walking_volume.hpp"
 #include "instances.hpp"
 #include "support/plan_quality.hpp"
 #include "support/report.hpp"
@@ -90,8 +91,9 @@ struct Cell {
   std::vector<double> first_s, first_execution_s;            // the first plan (with --optimize)
   std::vector<double> overhead;  // planning time over the time of making the plan's own samples
   // Walk quality (support/plan_quality.hpp): per plan, footsteps over the footstep bound, and the
-  // longest route over the lower bound of its ends; walking actions right after another, summed.
-  std::vector<double> footstep_ratio, route_ratio;
+  // longest route over each lower bound of its ends (the disc, the body); walking actions right
+  // after another, summed.
+  std::vector<double> footstep_ratio, disc_ratio, body_ratio;
   int walks_after_walks = 0;
 };
 
@@ -129,6 +131,10 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
   const backends::FclBackend fcl_only({backends::FclPairPolicy::FclOnly});
   const std::string rname(robot.name());
   const std::string suffix = rname == "drchubo" ? "" : "_" + rname;
+  // The walking volume's planar box about the base, for the body's route bound.
+  const walking::WalkingVolume volume = walking::derive_walking_volume(robot);
+  const double centre = volume.body.base_T_shape.translation().x(), depth = volume.body.box.size.x();
+  const bench::BodyFootprint body{centre - 0.5 * depth, centre + 0.5 * depth, 0.5 * volume.body.box.size.y()};
   for (const std::string& name : set.scenarios) {
     const io::Scenario sc = io::load_scenario(std::string(HTAMP_SOURCE_DIR) + "/examples/scenarios/" + name + suffix + ".json");
     for (const std::string& strategy : set.strategies)
@@ -180,13 +186,14 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         cell.footsteps_ms.push_back(1000.0 * out.plan.stats.footstep_time_s);
         cell.footsteps.push_back(static_cast<double>(out.plan.footsteps.size()));
         cell.execution_s.push_back(out.plan.stats.execution_time_s.value_or(0));
-        const bench::WalkQuality q = bench::walk_quality(sc, out.plan, robot.footstep_params());
+        const bench::WalkQuality q = bench::walk_quality(sc, out.plan, robot.footstep_params(), body);
         if (q.route_metres > 0) cell.steps_per_m.push_back(q.footsteps / q.route_metres);
         cell.footstep_ratio.push_back(q.footstep_ratio());
-        cell.route_ratio.push_back(q.worst_route_ratio);
+        cell.disc_ratio.push_back(q.worst_disc_ratio);
+        cell.body_ratio.push_back(q.worst_body_ratio);
         cell.walks_after_walks += q.walks_after_walks;
-        std::fprintf(stderr, "    %.0f footsteps, %.2f of the bound; longest route over its lower bound %.2f\n", q.footsteps,
-                     q.footstep_ratio(), q.worst_route_ratio);
+        std::fprintf(stderr, "    %.0f footsteps, %.2f of the bound; longest route over its lower bounds: disc %.2f, body %.2f\n",
+                     q.footsteps, q.footstep_ratio(), q.worst_disc_ratio, q.worst_body_ratio);
         if (out.sample_seconds > 0) cell.overhead.push_back(out.plan.stats.planning_time_s / out.sample_seconds);
         if (!out.improvements.empty()) {
           cell.first_s.push_back(out.improvements.front().seconds);
@@ -212,7 +219,8 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       bench::figure((key + "_search_overhead").c_str(), bench::median(cell.overhead));
       bench::figure((key + "_footstep_ratio").c_str(), bench::median(cell.footstep_ratio));
       bench::figure((key + "_footstep_ratio_max").c_str(), bench::max_of(cell.footstep_ratio));
-      bench::figure((key + "_route_ratio_max").c_str(), bench::max_of(cell.route_ratio));
+      bench::figure((key + "_route_ratio_max").c_str(), bench::max_of(cell.disc_ratio));
+      bench::figure((key + "_route_body_ratio_max").c_str(), bench::max_of(cell.body_ratio));
       bench::figure((key + "_walks_after_walks").c_str(), cell.walks_after_walks);
       if (set.optimize > 0) {
         bench::figure((key + "_first_s").c_str(), bench::median(cell.first_s));
@@ -299,13 +307,14 @@ int main(int argc, char** argv) {
               set.time_limit);
   std::printf("steps/bound: median (max) over the plans of footsteps over the footstep bound (walking each route segment facing\n"
               "along it, turning on the spot; a passage the walking box fits facing neither way is walked at the heading that\n"
-              "fits and costs the fewest steps); route/lower: the largest route over the shortest path of the walking volume's\n"
-              "inscribed disc between its ends (benchmarks/support/plan_quality.hpp)\n");
+              "fits and costs the fewest steps); route/disc, route/body: the largest route over a lower bound on the shortest\n"
+              "route between its ends: the path of the disc inscribed in the plan's walking box, and of the walking body itself\n"
+              "turning only where it fits (benchmarks/support/plan_quality.hpp)\n");
   const bool compare = set.threads.size() > 1;
   std::printf("%-8s %-8s %-9s %-10s %7s %8s %18s %8s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search",
               "threads", "success", "time median (MAD)", "p90", "plan length", "paper", "footsteps ms", "footsteps", "per m",
               "execution", "overhead");
-  std::printf(" %13s %13s", "steps/bound", "route/lower");
+  std::printf(" %13s %10s %10s", "steps/bound", "route/disc", "route/body");
   if (set.optimize > 0) std::printf(" %16s %14s", "first plan after", "its execution");
   if (compare) std::printf(" %10s", "same plan");
   std::printf("\n");
@@ -325,7 +334,8 @@ int main(int argc, char** argv) {
                 c.scenario.c_str(), c.strategy.c_str(), c.search.c_str(), c.threads, 100.0 * c.solved / c.trials, time, p90,
                 length, paper_length(c.robot, c.scenario), steps, nsteps, per_m, exec, over);
     if (c.solved > 0)
-      std::printf(" %6.2f (%4.2f) %6.2f", bench::median(c.footstep_ratio), bench::max_of(c.footstep_ratio), bench::max_of(c.route_ratio));
+      std::printf(" %6.2f (%4.2f) %10.2f %10.2f", bench::median(c.footstep_ratio), bench::max_of(c.footstep_ratio),
+                  bench::max_of(c.disc_ratio), bench::max_of(c.body_ratio));
     if (set.optimize > 0 && !c.first_s.empty())
       std::printf(" %14.2f s %12.0f s", bench::median(c.first_s), bench::median(c.first_execution_s));
     if (compare && c.compared > 0) std::printf(" %6d/%-3d", c.same, c.compared);

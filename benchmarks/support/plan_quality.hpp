@@ -18,8 +18,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <memory>
 #include <queue>
+#include <string>
 #include <vector>
 
 #include "htamp/core/angles.hpp"
@@ -254,6 +258,206 @@ inline double shortest_disc_route(const htamp::io::Scenario& sc, const htamp::io
   return std::numeric_limits<double>::infinity();
 }
 
+/// The walking body's planar footprint about the base frame: x (forward) from `back` to `front`,
+/// y within +-half_width. The robot's walking volume, which is not centred on the base in x
+/// (the DRC-HUBO's reaches 0.33 m ahead of the base and 0.18 m behind it).
+struct BodyFootprint {
+  double back = 0, front = 0, half_width = 0;
+};
+
+/// A lower bound, up to the grid's resolution, on the planar length of any route of the walking
+/// body between two stances, at any headings along the way (sidestepping and turning on the spot
+/// allowed): the body may only turn where it fits. This is what the disc misses: a stance facing
+/// a table edge from 0.4 m cannot turn there, and a passage narrower than the body is passed
+/// facing across it.
+///  - The body is replaced by five discs inside it, along its width (a subset of it).
+///  - Poses are cells of `cell` metres times 64 heading bins. A cell and bin is blocked when one
+///    of those discs, shrunk by how far it moves over the cell and the bin, overlaps an obstacle,
+///    a table, an enabled force field or the room's edge: every pose in a blocked cell and bin
+///    collides, so the free ones hold every collision-free pose (a superset).
+///  - Within a cell the body turns for nothing through free bins; it moves to one of the 16
+///    neighbouring cells (8 adjacent, 8 a knight's move away) at a heading free in both.
+///  - The shortest such path (A*, Euclidean distances between cell centres), divided by 1.0275
+///    (the most a 16-neighbour path is longer than the straight line) less a cell's diagonal at
+///    the ends.
+class BodyRouteBound {
+ public:
+  static constexpr int bins = 64;
+
+  BodyRouteBound(const htamp::io::Scenario& sc, const htamp::io::WorldState& w, const BodyFootprint& body,
+                 double cell = 0.025)
+      : h_(cell), x0_(sc.room.min.x()), y0_(sc.room.min.y()) {
+    nx_ = static_cast<int>(std::ceil((sc.room.max.x() - x0_) / h_));
+    ny_ = static_cast<int>(std::ceil((sc.room.max.y() - y0_) / h_));
+    std::vector<htamp::io::Rect2> rects;
+    for (const auto& o : sc.obstacles) rects.push_back(htamp::io::footprint(o));
+    for (const auto& t : sc.tables) rects.push_back(htamp::io::footprint(t));
+    for (const auto& f : sc.force_fields)
+      if (auto it = w.force_fields.find(f.name); it != w.force_fields.end() && it->second)
+        rects.push_back(htamp::io::footprint(f));
+    // Distance to the nearest obstacle or the room's edge (negative outside the room), on a grid
+    // of g metres: at any point it is at most the nearest grid point's value plus g / sqrt 2.
+    const double g = 0.01;
+    const int fx = static_cast<int>(std::ceil((sc.room.max.x() - x0_) / g)) + 1;
+    const int fy = static_cast<int>(std::ceil((sc.room.max.y() - y0_) / g)) + 1;
+    std::vector<float> field(static_cast<std::size_t>(fx) * static_cast<std::size_t>(fy));
+    for (int j = 0; j < fy; ++j)
+      for (int i = 0; i < fx; ++i) {
+        const double x = x0_ + i * g, y = y0_ + j * g;
+        double d = std::min({x - sc.room.min.x(), sc.room.max.x() - x, y - sc.room.min.y(), sc.room.max.y() - y});
+        for (const auto& r : rects) {
+          const htamp::Vector2 v(x - r.pose.x, y - r.pose.y);
+          const double u = std::abs(v.dot(r.axis_x())) - r.half.x(), t = std::abs(v.dot(r.axis_y())) - r.half.y();
+          d = std::min(d, std::hypot(std::max(u, 0.0), std::max(t, 0.0)));
+        }
+        field[static_cast<std::size_t>(j) * static_cast<std::size_t>(fx) + static_cast<std::size_t>(i)] = static_cast<float>(d);
+      }
+    const auto clearance = [&](double x, double y) {  // an upper bound on the distance at (x, y)
+      const int i = std::clamp(static_cast<int>(std::lround((x - x0_) / g)), 0, fx - 1);
+      const int j = std::clamp(static_cast<int>(std::lround((y - y0_) / g)), 0, fy - 1);
+      const double snapped = std::hypot(x - (x0_ + i * g), y - (y0_ + j * g));
+      return field[static_cast<std::size_t>(j) * static_cast<std::size_t>(fx) + static_cast<std::size_t>(i)] + snapped;
+    };
+    // The discs: radius half the body's depth, centres on its mid-line across its width.
+    const double radius = 0.5 * (body.front - body.back), mid = 0.5 * (body.front + body.back);
+    std::array<htamp::Vector2, 5> centres{};
+    for (int m = 0; m < 5; ++m)
+      centres[static_cast<std::size_t>(m)] = htamp::Vector2(mid, (m - 2) * 0.5 * std::max(0.0, body.half_width - radius));
+    const double half_bin = htamp::pi / bins;
+    for (int k = 0; k < bins; ++k) {
+      cos_[static_cast<std::size_t>(k)] = std::cos(bin_yaw(k));
+      sin_[static_cast<std::size_t>(k)] = std::sin(bin_yaw(k));
+    }
+    masks_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0);
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const double x = x0_ + (i + 0.5) * h_, y = y0_ + (j + 0.5) * h_;
+        std::uint64_t mask = 0;
+        for (int k = 0; k < bins; ++k) {
+          const double c = cos_[static_cast<std::size_t>(k)], sn = sin_[static_cast<std::size_t>(k)];
+          bool blocked = false;
+          for (const htamp::Vector2& p : centres) {
+            const double shrink = h_ / std::sqrt(2.0) + 2 * p.norm() * std::sin(0.5 * half_bin);
+            if (clearance(x + c * p.x() - sn * p.y(), y + sn * p.x() + c * p.y()) < radius - shrink) {
+              blocked = true;
+              break;
+            }
+          }
+          if (!blocked) mask |= std::uint64_t{1} << k;
+        }
+        masks_[index(i, j)] = mask;
+      }
+  }
+
+  /// Infinity when no path of free cells joins the two (or an end's own cell and bin is blocked,
+  /// which a collision-free pose never is).
+  double shortest(const htamp::Pose2& from, const htamp::Pose2& to) const {
+    const auto cell_of = [&](const htamp::Pose2& q) {
+      return std::pair{std::clamp(static_cast<int>((q.x - x0_) / h_), 0, nx_ - 1),
+                       std::clamp(static_cast<int>((q.y - y0_) / h_), 0, ny_ - 1)};
+    };
+    const auto [si, sj] = cell_of(from);
+    const auto [gi, gj] = cell_of(to);
+    const std::uint64_t start_bit = std::uint64_t{1} << bin_of(from.yaw), goal_bit = std::uint64_t{1} << bin_of(to.yaw);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    if (!(masks_[index(si, sj)] & start_bit) || !(masks_[index(gi, gj)] & goal_bit)) return inf;
+    // A node is a cell and a set of headings reachable from each other by turning there: a run
+    // of free bins around the circle (at most four per cell kept apart; more are merged, which
+    // only lets the body turn more freely).
+    const std::size_t cells = masks_.size();
+    std::vector<std::array<std::uint64_t, 4>> runs(cells);
+    std::vector<std::uint8_t> count(cells, 0);
+    std::vector<char> split(cells, 0);
+    const auto runs_of = [&](std::size_t c) {
+      if (split[c]) return;
+      split[c] = 1;
+      const std::uint64_t m = masks_[c];
+      if (m == 0) return;
+      if (m == ~std::uint64_t{0}) {
+        runs[c][0] = m, count[c] = 1;
+        return;
+      }
+      // Start the sweep just after a blocked bin, so that no run wraps unseen.
+      int first = 0;
+      while (m >> first & 1) ++first;
+      std::uint64_t run = 0;
+      for (int s = 1; s <= bins; ++s) {
+        const int k = (first + s) % bins;
+        if (m >> k & 1) {
+          run |= std::uint64_t{1} << k;
+        } else if (run) {
+          if (count[c] < 4) runs[c][count[c]++] = run;
+          else runs[c][3] |= run;
+          run = 0;
+        }
+      }
+      if (run) {
+        if (count[c] < 4) runs[c][count[c]++] = run;
+        else runs[c][3] |= run;
+      }
+    };
+    const auto node_with = [&](int i, int j, std::uint64_t bit) {
+      const std::size_t c = index(i, j);
+      runs_of(c);
+      for (std::uint8_t r = 0; r < count[c]; ++r)
+        if (runs[c][r] & bit) return 4 * c + r;
+      return std::size_t{0};
+    };
+    const std::size_t start = node_with(si, sj, start_bit), goal = node_with(gi, gj, goal_bit);
+    const double gx = gi, gy = gj;
+    std::vector<double> dist(4 * cells, inf);
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    dist[start] = 0;
+    open.push({std::hypot(si - gx, sj - gy), start});
+    static constexpr std::array<std::array<int, 2>, 16> moves{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1},
+                                                                {2, 1}, {2, -1}, {-2, 1}, {-2, -1}, {1, 2}, {-1, 2}, {1, -2}, {-1, -2}}};
+    while (!open.empty()) {
+      const auto [f, node] = open.top();
+      open.pop();
+      const std::size_t c = node / 4;
+      const int i = static_cast<int>(c % static_cast<std::size_t>(nx_)), j = static_cast<int>(c / static_cast<std::size_t>(nx_));
+      const double d = dist[node];
+      if (f > d + std::hypot(i - gx, j - gy) + 1e-9) continue;  // a stale entry
+      if (node == goal) return std::max(0.0, d * h_ / 1.0275 - std::sqrt(2.0) * h_);
+      const std::uint64_t here = runs[c][node % 4];
+      for (const auto& mv : moves) {
+        const int a = i + mv[0], b = j + mv[1];
+        if (a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
+        std::uint64_t via = ~std::uint64_t{0};
+        if (std::abs(mv[0]) == 2) via = masks_[index(i + mv[0] / 2, j)] | masks_[index(i + mv[0] / 2, b)];
+        if (std::abs(mv[1]) == 2) via = masks_[index(i, j + mv[1] / 2)] | masks_[index(a, j + mv[1] / 2)];
+        const std::size_t nc = index(a, b);
+        const std::uint64_t shared = here & masks_[nc] & via;
+        if (!shared) continue;
+        runs_of(nc);
+        const double nd = d + std::hypot(mv[0], mv[1]);
+        for (std::uint8_t r = 0; r < count[nc]; ++r) {
+          if (!(runs[nc][r] & shared)) continue;
+          const std::size_t next = 4 * nc + r;
+          if (nd < dist[next]) {
+            dist[next] = nd;
+            open.push({nd + std::hypot(a - gx, b - gy), next});
+          }
+        }
+      }
+    }
+    return inf;
+  }
+
+ private:
+  std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i); }
+  static double bin_yaw(int k) { return -htamp::pi + (k + 0.5) * 2 * htamp::pi / bins; }
+  static int bin_of(double yaw) {
+    const double t = (htamp::wrap_angle(yaw) + htamp::pi) / (2 * htamp::pi);
+    return std::clamp(static_cast<int>(t * bins), 0, bins - 1);
+  }
+  double h_, x0_, y0_;
+  int nx_ = 0, ny_ = 0;
+  std::array<double, bins> cos_{}, sin_{};
+  std::vector<std::uint64_t> masks_;  // per cell: the free heading bins
+};
+
 /// Planar length of a route (m).
 inline double planar_length(const std::vector<htamp::Pose2>& r) {
   double m = 0;
@@ -265,7 +469,9 @@ inline double planar_length(const std::vector<htamp::Pose2>& r) {
 struct WalkQuality {
   double footsteps = 0, footstep_bound = 0;  ///< the plan's footsteps, and the sum of its routes' bounds
   double route_metres = 0;
-  double worst_route_ratio = 0;     ///< the largest route length over its lower bound (routes > 5 cm)
+  /// The largest route length over each lower bound of its ends (routes > 5 cm): the disc
+  /// inscribed in the plan file's walking box, and the body (BodyRouteBound).
+  double worst_disc_ratio = 0, worst_body_ratio = 0;
   int walks_after_walks = 0;        ///< walking actions that directly follow another
   double footstep_ratio() const { return footstep_bound > 0 ? footsteps / footstep_bound : 0; }
 };
@@ -277,8 +483,21 @@ inline double inscribed_radius(const htamp::io::WalkingGeometry& g) {
   return 0;
 }
 
+/// The body bound of a scenario in one world state, built once per process (the grid takes a
+/// tenth of a second or so, and the benchmarks judge many plans of each scenario).
+inline const BodyRouteBound& body_route_bound(const htamp::io::Scenario& sc, const htamp::io::WorldState& w,
+                                              const BodyFootprint& body) {
+  static std::map<std::string, std::unique_ptr<BodyRouteBound>> built;
+  std::string key = sc.name + " " + std::to_string(body.back) + " " + std::to_string(body.front) + " " +
+                    std::to_string(body.half_width);
+  for (const auto& [name, on] : w.force_fields) key += " " + name + (on ? "=1" : "=0");
+  auto& slot = built[key];
+  if (!slot) slot = std::make_unique<BodyRouteBound>(sc, w, body);
+  return *slot;
+}
+
 inline WalkQuality walk_quality(const htamp::io::Scenario& sc, const htamp::io::Plan& plan,
-                                const htamp::walking::FootstepParams& p) {
+                                const htamp::walking::FootstepParams& p, const BodyFootprint& body) {
   WalkQuality q;
   q.footsteps = static_cast<double>(plan.footsteps.size());
   const std::vector<htamp::io::WorldState> states = htamp::io::states_along(sc, plan);
@@ -295,8 +514,10 @@ inline WalkQuality walk_quality(const htamp::io::Scenario& sc, const htamp::io::
     const double len = planar_length(*route);
     q.route_metres += len;
     if (len < 0.05) continue;
-    const double lower = shortest_disc_route(sc, states[i], r, route->front(), route->back());
-    if (lower > 1e-9 && std::isfinite(lower)) q.worst_route_ratio = std::max(q.worst_route_ratio, len / lower);
+    const double disc = shortest_disc_route(sc, states[i], r, route->front(), route->back());
+    if (disc > 1e-9 && std::isfinite(disc)) q.worst_disc_ratio = std::max(q.worst_disc_ratio, len / disc);
+    const double lower = body_route_bound(sc, states[i], body).shortest(route->front(), route->back());
+    if (lower > 1e-9 && std::isfinite(lower)) q.worst_body_ratio = std::max(q.worst_body_ratio, len / lower);
   }
   return q;
 }

@@ -154,12 +154,12 @@ TEST_CASE("Enforced hill climbing hands a stalled round to the deferred search, 
   CHECK(climb.stats.stalls == 0);
 }
 
-TEST_CASE("A deferred search started again after a stall still finds the detour, through its new tree",
+TEST_CASE("A deferred search that starts new trees after stalls still finds the detour, and its plan replays",
           "[task][hbf][restart]") {
   const W w;
   // h_FF's deferred search on the detour world stays on a plateau for a while (the test above); a
-  // stall limit of two expansions starts it again from the initial state, more than once. The
-  // plan comes from the last tree and replays.
+  // stall limit of two expansions starts new trees from the initial state beside the first. The
+  // plan comes from whichever tree reaches the goal, through its own nodes.
   HbfParams params;
   params.search = SearchControl::DeferredBestFirst;
   params.heuristic = HeuristicKind::FF;

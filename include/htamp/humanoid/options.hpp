@@ -138,10 +138,10 @@ struct PlannerOptions {
   /// samples never leave held a puzzle seed to the time limit). The deferred search re-queues a
   /// state that can still sample at h + 0.5 per expansion (HbfParams' 1.0 left the puzzle's p90
   /// at 3.5 s with h_FF and red-black taking turns, 0.5 gives 2.5 s over seeds 1-100). After 1000
-  /// expansions without a better value it starts again from the initial state over the grown
-  /// graph, the limit doubled each time (HbfParams::restart_stall_expansions): puzzle seed 42 sat
-  /// 6500 expansions on a plateau to the 60 s limit, and solves in 6.5 s with one restart; 500
-  /// restarted runs that were about to solve (p90 over seeds 1-100 3.3 s against 2.4 s).
+  /// expansions without a better value it starts another tree from the initial state beside the
+  /// first, over the grown graph, the limit doubled each time (HbfParams::restart_stall_expansions):
+  /// puzzle seed 42 sat 6500 expansions on a plateau to the 60 s limit, and solves so; 500
+  /// restarted runs that were about to solve, 2000 and 4000 came too late (docs/humanoid.md).
   task::HbfParams hbf = [] {
     task::HbfParams p;
     p.search = task::SearchControl::EnforcedHillClimbing;

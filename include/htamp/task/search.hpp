@@ -12,7 +12,6 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
-#include <iterator>
 #include <map>
 #include <optional>
 #include <queue>
@@ -84,11 +83,12 @@ struct HbfParams {
   /// Deferred search: a re-queued state's key is its h plus this times its expansion count.
   double reexpansion_penalty = 1.0;
   /// Deferred search: after this many expansions in a row with neither h nor h2 better than the
-  /// best so far, start again from the initial state over the same graph, clearing the open lists
-  /// and the visited states, with the limit doubled for the next time (0: never). The keys of the
-  /// states queued early were computed from the few samples of then; a long stall means they
-  /// mislead, and every state evaluated again now sees the grown graph. Doubling keeps the search
-  /// complete (restarts against heavy-tailed run times: Gomes, Selman and Kautz, AAAI 1998).
+  /// best so far, start another tree from the initial state beside the first, with the limit
+  /// doubled for the next time (0: never). The keys of the states queued early were computed
+  /// from the few samples there were then, and a long stall says they mislead: the visited states
+  /// are forgotten, so each state the new tree reaches is evaluated again over the graph grown
+  /// since. The older trees' entries stay in the lists, so a plateau about to be left still is
+  /// (restarts against heavy-tailed run times: Gomes, Selman and Kautz, AAAI 1998).
   std::size_t restart_stall_expansions = 0;
   /// The plan found loses its loops (`loop_free`): steps that bring the state back to one it had.
   bool drop_plan_loops = true;
@@ -497,8 +497,8 @@ class HbfSearch {
   //    the endless supply of new sampled states at its top;
   //  - with HbfParams::alternate_heuristic, every successor and the preferred ones by that value
   //    (`h2`), the latter boosted when h2 improves.
-  // With HbfParams::restart_stall_expansions, a stall that long starts the search again from the
-  // initial state, over the graph grown so far.
+  // With HbfParams::restart_stall_expansions, a stall that long starts another tree from the
+  // initial state, evaluated over the graph grown so far, beside the first.
   HbfResult<Value> deferred_best_first() {
     struct Entry {
       double key;
@@ -571,21 +571,16 @@ class HbfSearch {
       }
     };
     double best_h = infinity, best_h2 = infinity;
-    // The start of the search, and again at each restart. The nodes of the abandoned tree stay
-    // (the new tree adds its own): only the lists and the visited states are forgotten.
-    const auto start = [&] {
-      open = Queue{};
-      preferred = Queue{};
-      open2 = Queue{};
-      preferred2 = Queue{};
-      types.clear();
+    // The first tree, and at each restart another from the initial state beside those before:
+    // the visited states are forgotten, so each state the new tree reaches is evaluated again
+    // over the graph grown since and queued by that value. The older trees' entries stay queued.
+    const auto plant = [&] {
       visited.clear();
-      std::fill(std::begin(turns), std::end(turns), 0L);
       best_h = best_h2 = infinity;
       visited.emplace(nodes_[0].state, 0);
       push(0.0, 0.0, 0, 0, false, false);
     };
-    start();
+    plant();
     std::size_t improved_at = stats_.expansions, stall_limit = params_.restart_stall_expansions;
     while (true) {
       if (stop_.should_stop(stats_.expansions)) return finish(stop_.stopped_status(), no_id);
@@ -593,7 +588,7 @@ class HbfSearch {
         ++stats_.restarts;
         stall_limit *= 2;
         improved_at = stats_.expansions;
-        start();
+        plant();
       }
       const std::optional<Entry> popped = pop();
       if (!popped) break;
