@@ -9,11 +9,15 @@
 //    is wide), that stretch is walked at the heading that fits there and costs the fewest steps. A
 //    plan's footsteps over the sum of its routes' bounds says how much it sidesteps and shuffles
 //    where it need not.
-//  - shortest_disc_route(from, to): a lower bound on the length of any walkable route between two
-//    stances: the shortest path of the disc inscribed in the walking volume (about the base frame)
-//    among the footprints of the obstacles, tables and the force fields on at that point of the
-//    plan, inside the room. Each footprint grown by the disc is replaced by a polygon inscribed in
-//    it (a subset), so the visibility-graph path is never longer than the true shortest one.
+//  - shortest_disc_route(from, to): the shortest path of the disc inscribed in the plan file's
+//    walking box among the footprints of the obstacles, tables and the force fields on at that
+//    point of the plan, inside the room. Each footprint grown by the disc is replaced by a polygon
+//    inscribed in it (a subset), so the visibility-graph path is never longer than the disc's true
+//    shortest one. A lower bound for the plan's box, which is centred on the base and so covers
+//    more than the robot's walking volume (the DRC-HUBO's reaches 0.33 m ahead of the base and
+//    0.18 m behind): the volume itself may pass where that disc does not.
+//  - BodyRouteBound: a lower bound for the walking volume itself (its planar box about the base,
+//    taken from the robot), which turns only where it fits.
 
 #include <algorithm>
 #include <array>
@@ -279,7 +283,10 @@ struct BodyFootprint {
 ///    neighbouring cells (8 adjacent, 8 a knight's move away) at a heading free in both.
 ///  - The shortest such path (A*, Euclidean distances between cell centres), divided by 1.0275
 ///    (the most a 16-neighbour path is longer than the straight line) less a cell's diagonal at
-///    the ends.
+///    the ends; never less than the straight line between the ends.
+/// Where the body's heading is free it is looser than the disc's path: its discs are smaller
+/// than the plan file's disc and the grid costs it a few per cent; where the body must turn, or
+/// pass a gap facing across it, it is tighter.
 class BodyRouteBound {
  public:
   static constexpr int bins = 64;
@@ -419,7 +426,7 @@ class BodyRouteBound {
       const int i = static_cast<int>(c % static_cast<std::size_t>(nx_)), j = static_cast<int>(c / static_cast<std::size_t>(nx_));
       const double d = dist[node];
       if (f > d + std::hypot(i - gx, j - gy) + 1e-9) continue;  // a stale entry
-      if (node == goal) return std::max(0.0, d * h_ / 1.0275 - std::sqrt(2.0) * h_);
+      if (node == goal) return std::max(std::hypot(to.x - from.x, to.y - from.y), d * h_ / 1.0275 - std::sqrt(2.0) * h_);
       const std::uint64_t here = runs[c][node % 4];
       for (const auto& mv : moves) {
         const int a = i + mv[0], b = j + mv[1];
