@@ -106,7 +106,7 @@ struct HbfStats {
   std::size_t reexpansions = 0;
   std::size_t fallbacks = 0;     ///< enforced hill climbing: plateaus exhausted or stalled, finished by deferred GBFS
   std::size_t stalls = 0;        ///< of those, rounds that reached HbfParams::ehc_stall_expansions
-  std::size_t restarts = 0;      ///< deferred search started again (HbfParams::restart_stall_expansions)
+  std::size_t restarts = 0;      ///< deferred search: new trees from the initial state (HbfParams::restart_stall_expansions)
   std::size_t generated = 0;     ///< new search states
   std::size_t duplicate_states = 0;
   std::size_t macros = 0;        ///< helpful macros proposed
