@@ -330,7 +330,12 @@ class BodyRouteBound {
     std::array<htamp::Vector2, 5> centres{};
     for (int m = 0; m < 5; ++m)
       centres[static_cast<std::size_t>(m)] = htamp::Vector2(mid, (m - 2) * 0.5 * std::max(0.0, body.half_width - radius));
+    // Each disc shrunk by the most its centre moves over a cell (half its diagonal) and a bin
+    // (a chord of half the bin's width): inside the body at every pose of the cell and bin.
     const double half_bin = htamp::pi / bins;
+    std::array<double, 5> shrunk{};
+    for (std::size_t m = 0; m < centres.size(); ++m)
+      shrunk[m] = radius - h_ / std::sqrt(2.0) - 2 * centres[m].norm() * std::sin(0.5 * half_bin);
     for (int k = 0; k < bins; ++k) {
       cos_[static_cast<std::size_t>(k)] = std::cos(bin_yaw(k));
       sin_[static_cast<std::size_t>(k)] = std::sin(bin_yaw(k));
@@ -343,17 +348,42 @@ class BodyRouteBound {
         for (int k = 0; k < bins; ++k) {
           const double c = cos_[static_cast<std::size_t>(k)], sn = sin_[static_cast<std::size_t>(k)];
           bool blocked = false;
-          for (const htamp::Vector2& p : centres) {
-            const double shrink = h_ / std::sqrt(2.0) + 2 * p.norm() * std::sin(0.5 * half_bin);
-            if (clearance(x + c * p.x() - sn * p.y(), y + sn * p.x() + c * p.y()) < radius - shrink) {
-              blocked = true;
-              break;
-            }
+          for (std::size_t m = 0; m < centres.size() && !blocked; ++m) {
+            const htamp::Vector2& p = centres[m];
+            blocked = clearance(x + c * p.x() - sn * p.y(), y + sn * p.x() + c * p.y()) < shrunk[m];
           }
           if (!blocked) mask |= std::uint64_t{1} << k;
         }
         masks_[index(i, j)] = mask;
       }
+    // A search node is a cell and a set of headings reachable from each other by turning there:
+    // a run of free bins around the circle (at most four per cell kept apart; more are merged,
+    // which only lets the body turn more freely).
+    runs_.assign(masks_.size(), {});
+    count_.assign(masks_.size(), 0);
+    for (std::size_t c = 0; c < masks_.size(); ++c) {
+      const std::uint64_t m = masks_[c];
+      const auto add = [&](std::uint64_t run) {
+        if (count_[c] < 4) runs_[c][count_[c]++] = run;
+        else runs_[c][3] |= run;
+      };
+      if (m == ~std::uint64_t{0}) add(m);
+      if (m == 0 || m == ~std::uint64_t{0}) continue;
+      // Sweep from just after a blocked bin, so that no run wraps round unseen.
+      int first = 0;
+      while (m >> first & 1) ++first;
+      std::uint64_t run = 0;
+      for (int step = 1; step <= bins; ++step) {
+        const int k = (first + step) % bins;
+        if (m >> k & 1) {
+          run |= std::uint64_t{1} << k;
+        } else if (run) {
+          add(run);
+          run = 0;
+        }
+      }
+      if (run) add(run);
+    }
   }
 
   /// Infinity when no path of free cells joins the two (or an end's own cell and bin is blocked,
@@ -368,46 +398,11 @@ class BodyRouteBound {
     const std::uint64_t start_bit = std::uint64_t{1} << bin_of(from.yaw), goal_bit = std::uint64_t{1} << bin_of(to.yaw);
     constexpr double inf = std::numeric_limits<double>::infinity();
     if (!(masks_[index(si, sj)] & start_bit) || !(masks_[index(gi, gj)] & goal_bit)) return inf;
-    // A node is a cell and a set of headings reachable from each other by turning there: a run
-    // of free bins around the circle (at most four per cell kept apart; more are merged, which
-    // only lets the body turn more freely).
     const std::size_t cells = masks_.size();
-    std::vector<std::array<std::uint64_t, 4>> runs(cells);
-    std::vector<std::uint8_t> count(cells, 0);
-    std::vector<char> split(cells, 0);
-    const auto runs_of = [&](std::size_t c) {
-      if (split[c]) return;
-      split[c] = 1;
-      const std::uint64_t m = masks_[c];
-      if (m == 0) return;
-      if (m == ~std::uint64_t{0}) {
-        runs[c][0] = m, count[c] = 1;
-        return;
-      }
-      // Start the sweep just after a blocked bin, so that no run wraps unseen.
-      int first = 0;
-      while (m >> first & 1) ++first;
-      std::uint64_t run = 0;
-      for (int s = 1; s <= bins; ++s) {
-        const int k = (first + s) % bins;
-        if (m >> k & 1) {
-          run |= std::uint64_t{1} << k;
-        } else if (run) {
-          if (count[c] < 4) runs[c][count[c]++] = run;
-          else runs[c][3] |= run;
-          run = 0;
-        }
-      }
-      if (run) {
-        if (count[c] < 4) runs[c][count[c]++] = run;
-        else runs[c][3] |= run;
-      }
-    };
     const auto node_with = [&](int i, int j, std::uint64_t bit) {
       const std::size_t c = index(i, j);
-      runs_of(c);
-      for (std::uint8_t r = 0; r < count[c]; ++r)
-        if (runs[c][r] & bit) return 4 * c + r;
+      for (std::uint8_t r = 0; r < count_[c]; ++r)
+        if (runs_[c][r] & bit) return 4 * c + r;
       return std::size_t{0};
     };
     const std::size_t start = node_with(si, sj, start_bit), goal = node_with(gi, gj, goal_bit);
@@ -427,7 +422,7 @@ class BodyRouteBound {
       const double d = dist[node];
       if (f > d + std::hypot(i - gx, j - gy) + 1e-9) continue;  // a stale entry
       if (node == goal) return std::max(std::hypot(to.x - from.x, to.y - from.y), d * h_ / 1.0275 - std::sqrt(2.0) * h_);
-      const std::uint64_t here = runs[c][node % 4];
+      const std::uint64_t here = runs_[c][node % 4];
       for (const auto& mv : moves) {
         const int a = i + mv[0], b = j + mv[1];
         if (a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
@@ -437,10 +432,9 @@ class BodyRouteBound {
         const std::size_t nc = index(a, b);
         const std::uint64_t shared = here & masks_[nc] & via;
         if (!shared) continue;
-        runs_of(nc);
         const double nd = d + std::hypot(mv[0], mv[1]);
-        for (std::uint8_t r = 0; r < count[nc]; ++r) {
-          if (!(runs[nc][r] & shared)) continue;
+        for (std::uint8_t r = 0; r < count_[nc]; ++r) {
+          if (!(runs_[nc][r] & shared)) continue;
           const std::size_t next = 4 * nc + r;
           if (nd < dist[next]) {
             dist[next] = nd;
@@ -463,6 +457,8 @@ class BodyRouteBound {
   int nx_ = 0, ny_ = 0;
   std::array<double, bins> cos_{}, sin_{};
   std::vector<std::uint64_t> masks_;  // per cell: the free heading bins
+  std::vector<std::array<std::uint64_t, 4>> runs_;  // per cell: its runs of free bins
+  std::vector<std::uint8_t> count_;                 // per cell: how many runs
 };
 
 /// Planar length of a route (m).

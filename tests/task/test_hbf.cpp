@@ -35,6 +35,13 @@ HbfResult<typename D::Value> solve(const D& d, SearchControl control, std::uint6
   return plan_hbf(d, params, rng, htamp::StopCondition::after_iterations(max_expansions));
 }
 
+/// Two objects into a region narrower than their spacing: unsolvable, and the samplers never run dry.
+toy::LineWorld unsolvable_line_world() {
+  auto w = toy::LineWorld::pick_place(2);
+  w.region_hi = w.region_lo + 0.5;
+  return w;
+}
+
 int count(const std::vector<std::string>& names, const std::string& n) {
   return static_cast<int>(std::count(names.begin(), names.end(), n));
 }
@@ -127,9 +134,7 @@ TEST_CASE("An unsolvable discrete problem ends with NoSolution and its statistic
 }
 
 TEST_CASE("An unsolvable continuous problem ends at the budget without a plan", "[task][hbf][noplan]") {
-  // Two objects into a region narrower than their spacing: the samplers never run dry.
-  auto w = toy::LineWorld::pick_place(2);
-  w.region_hi = w.region_lo + 0.5;
+  const auto w = unsolvable_line_world();
   HbfParams params;
   params.samples_per_evaluation = 8;
   htamp::Rng rng(1);
@@ -143,9 +148,8 @@ TEST_CASE("An unsolvable continuous problem ends at the budget without a plan", 
 }
 
 TEST_CASE("A stalled deferred search starts again, the stall limit doubled each time", "[task][hbf][restart]") {
-  // The unsolvable problem of the previous test: h stops improving, so the search stalls.
-  auto w = toy::LineWorld::pick_place(2);
-  w.region_hi = w.region_lo + 0.5;
+  // h stops improving on an unsolvable problem, so the search stalls.
+  const auto w = unsolvable_line_world();
   HbfParams params;
   params.samples_per_evaluation = 8;
   htamp::Rng rng(1);

@@ -52,6 +52,19 @@ std::vector<double> h_along_plan(const W& w, HeuristicKind kind) {
   return hs;
 }
 
+/// Plans the detour world and requires a plan that replays to the goal in the detour's 9 actions.
+HbfResult<W::Value> solve_detour(const HbfParams& params, std::uint64_t seed = 1) {
+  const W w;
+  htamp::Rng rng(seed);
+  auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
+  REQUIRE(r.solved());
+  const auto replay = replay_plan(w, r.plan);
+  CHECK(replay.valid);
+  CHECK(replay.reaches_goal);
+  CHECK(r.plan.size() == detour_plan.size());
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("Red-black: on the detour world the repair sees the set-down and the second press that h_FF misses",
@@ -110,19 +123,12 @@ TEST_CASE("Red-black: h_FF misleads enforced hill climbing on the detour world, 
 
 TEST_CASE("Red-black beside h_FF: the deferred search with both heuristics taking turns finds the detour",
           "[task][heuristic][redblack][hbf][open-lists]") {
-  const W w;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     HbfParams params;
     params.search = SearchControl::DeferredBestFirst;
     params.heuristic = HeuristicKind::FF;
     params.alternate_heuristic = HeuristicKind::RedBlack;
-    htamp::Rng rng(seed);
-    const auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
-    REQUIRE(r.solved());
-    const auto replay = replay_plan(w, r.plan);
-    CHECK(replay.valid);
-    CHECK(replay.reaches_goal);
-    CHECK(r.plan.size() == detour_plan.size());
+    solve_detour(params, seed);
   }
 }
 
@@ -137,15 +143,9 @@ TEST_CASE("Enforced hill climbing hands a stalled round to the deferred search, 
   params.heuristic = HeuristicKind::FF;
   params.ehc_stall_expansions = 1;
   params.ehc_fallback_heuristic = HeuristicKind::RedBlack;
-  htamp::Rng rng(1);
-  const auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
-  REQUIRE(r.solved());
-  const auto replay = replay_plan(w, r.plan);
-  CHECK(replay.valid);
-  CHECK(replay.reaches_goal);
+  const auto r = solve_detour(params);
   CHECK(r.stats.stalls == 1);
   CHECK(r.stats.fallbacks == 1);
-  CHECK(r.plan.size() == detour_plan.size());
   // Without the limit the climb keeps to its own rounds: no stall.
   params.ehc_stall_expansions = 0;
   htamp::Rng rng2(1);
@@ -156,7 +156,6 @@ TEST_CASE("Enforced hill climbing hands a stalled round to the deferred search, 
 
 TEST_CASE("A deferred search that starts new trees after stalls still finds the detour, and its plan replays",
           "[task][hbf][restart]") {
-  const W w;
   // h_FF's deferred search on the detour world stays on a plateau for a while (the test above); a
   // stall limit of two expansions starts new trees from the initial state beside the first. The
   // plan comes from whichever tree reaches the goal, through its own nodes.
@@ -164,14 +163,7 @@ TEST_CASE("A deferred search that starts new trees after stalls still finds the 
   params.search = SearchControl::DeferredBestFirst;
   params.heuristic = HeuristicKind::FF;
   params.restart_stall_expansions = 2;
-  htamp::Rng rng(1);
-  const auto r = plan_hbf(w, params, rng, htamp::StopCondition::after_iterations(5000));
-  REQUIRE(r.solved());
-  const auto replay = replay_plan(w, r.plan);
-  CHECK(replay.valid);
-  CHECK(replay.reaches_goal);
-  CHECK(r.stats.restarts >= 1);
-  CHECK(r.plan.size() == detour_plan.size());
+  CHECK(solve_detour(params).stats.restarts >= 1);
 }
 
 TEST_CASE("Red-black: the graph lists exactly the actions that assign a black variable, by id",
