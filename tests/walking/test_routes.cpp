@@ -191,6 +191,52 @@ TEMPLATE_TEST_CASE("a route walked sideways in the open is walked facing along i
   CHECK(as_planned == std::vector<Pose2>{from, to});
 }
 
+// A walk round a table's corner pulled in (RoutePlanner::pull_tight): an L walked facing along
+// each leg (up past the table's west side, turn, east over it) becomes a polygon closer to the
+// corner, shorter, in no more steps, still facing along each piece, its ends kept and every pose
+// clear. The straight line between the ends crosses the table, so the corner cannot go.
+TEMPLATE_TEST_CASE("a walk round a table's corner is pulled in", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  furnish(b);  // table_a spans x 1.4 to 2.6, y 0.4 to 1.2
+  const WalkingVolume& v = drchubo_volume();
+  RoutePlanner<TestType> planner(b, v, room, drchubo_step_limits());
+  const Pose2 from{0.8, 0.5, pi / 2}, corner{0.8, 2.2, pi / 2}, turned{0.8, 2.2, 0.0}, to{2.3, 2.2, 0.0};
+  std::vector<Pose2> route{from, corner, turned, to};
+  REQUIRE(planner.check_route(route));
+  REQUIRE_FALSE(planner.check_route({from, Pose2{to.x, to.y, from.yaw}}));
+  const auto length = [](const std::vector<Pose2>& r) {
+    double l = 0;
+    for (std::size_t k = 1; k < r.size(); ++k) l += std::hypot(r[k].x - r[k - 1].x, r[k].y - r[k - 1].y);
+    return l;
+  };
+  const double before = length(route), steps_before = planner.route_steps(route);
+  const double saved = planner.pull_tight(route);
+  INFO("length " << before << " -> " << length(route) << ", steps " << steps_before << " -> " << planner.route_steps(route));
+  CHECK(saved > 0.4);  // 3.2 m to 2.59 m when written, in 30 steps as before
+  CHECK(length(route) == Approx(before - saved).margin(1e-9));
+  CHECK(planner.route_steps(route) <= steps_before);
+  CHECK(route.front() == from);
+  CHECK(route.back() == to);
+  require_route_clear(b, v, room, route);
+  // Every piece that translates faces along itself.
+  for (std::size_t k = 1; k < route.size(); ++k) {
+    const Pose2 &p = route[k - 1], &q = route[k];
+    if (std::hypot(q.x - p.x, q.y - p.y) < 1e-9) continue;
+    CHECK(p.yaw == Approx(q.yaw).margin(1e-9));
+    CHECK(std::abs(angle_difference(std::atan2(q.y - p.y, q.x - p.x), p.yaw)) < 1e-6);
+  }
+
+  SECTION("a straight walk and a planner without step limits are left as they were") {
+    std::vector<Pose2> straight{turned, to};
+    CHECK(planner.pull_tight(straight) == 0);
+    CHECK(straight == std::vector<Pose2>{turned, to});
+    std::vector<Pose2> l{from, corner, turned, to};
+    CHECK(RoutePlanner<TestType>(b, v, room).pull_tight(l) == 0);
+    CHECK(l == std::vector<Pose2>{from, corner, turned, to});
+  }
+}
+
 // The headings of a route's interior waypoints chosen for the steps (RoutePlanner::choose_headings):
 // an arc planned with its headings twisted (as RRT-connect's samples leave them) is walked facing
 // along each piece, where it keeps every waypoint where it was and both ends as they were.

@@ -85,7 +85,11 @@ inline Pose2 foot_pose(const FootstepParams& p, Foot foot, const Pose2& base) {
 /// sideways, so its count is sized for the worst heading along it, not only a's; 0 between equal
 /// poses. The footstep planner takes these increments, and the route planner costs walks by them.
 inline int centre_increments(const Pose2& a, const Pose2& b, double forward, double backward, double lateral,
-                             double turn) {
+                             double turn);
+/// centre_increments before it is rounded up to whole steps: how many of the largest increments
+/// the motion takes (0 between equal poses), for comparing motions finer than a step.
+inline double centre_increments_real(const Pose2& a, const Pose2& b, double forward, double backward,
+                                     double lateral, double turn) {
   const double dx = b.x - a.x, dy = b.y - a.y, d = std::hypot(dx, dy);
   const double dyaw = angle_difference(a.yaw, b.yaw);
   if (d < 1e-9 && std::abs(dyaw) < 1e-9) return 0;
@@ -115,6 +119,12 @@ inline int centre_increments(const Pose2& a, const Pose2& b, double forward, dou
     }
     n = std::max({n, d * fwd / forward, d * bwd / backward, d * side / lateral});
   }
+  return n;
+}
+inline int centre_increments(const Pose2& a, const Pose2& b, double forward, double backward, double lateral,
+                             double turn) {
+  const double n = centre_increments_real(a, b, forward, backward, lateral, turn);
+  if (n == 0) return 0;
   return std::max(1, static_cast<int>(std::ceil(n - 1e-9)));
 }
 inline int centre_increments(const Pose2& a, const Pose2& b, const FootstepParams& p) {

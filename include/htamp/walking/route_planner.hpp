@@ -423,7 +423,177 @@ class RoutePlanner {
     for (std::size_t k = 1; k < out.size(); ++k) after += steps(out[k - 1], out[k]);
     if (after < before && check_route(out)) route.assign(out.begin(), out.end());
     choose_headings(route);
+    pull_tight(route);
     return before - route_steps(route);
+  }
+
+  /// Pulls a walked route's corners in: each waypoint between the two ends moves toward the
+  /// straight line between its neighbours (all the way, or a half, a quarter, ... of it), where
+  /// that takes no more steps, shortens the route, and every motion it changes passes the edge
+  /// check. A walk that faced along its segment (or straight away from it) still does, so the
+  /// turns on the spot at both of its ends change with it; any other segment keeps its headings.
+  /// walk_forward turns only at the waypoints RRT-connect gave it and at poses on its segments, so
+  /// a walk round a table's corner went out square (an L) and came back; and a stance that could
+  /// not turn stepped straight back until it could, where backing out at a slant is shorter.
+  /// Returns the metres saved; 0 and `route` as it was without step limits, when a waypoint
+  /// holds more than one turn, or when nothing is shorter.
+  double pull_tight(std::vector<Pose2>& route) {
+    Impl& m = *impl_;
+    if (!has_step_limits() || route.size() < 3) return 0;
+    // Stations: the route's distinct positions, arrived at with heading `in`, left with `out`.
+    struct Station {
+      double x, y, in, out;
+    };
+    std::vector<Station> st;
+    for (std::size_t k = 0; k < route.size(); ++k) {
+      const Pose2& q = route[k];
+      if (!st.empty() && std::hypot(q.x - st.back().x, q.y - st.back().y) < 1e-9) {
+        if (k >= 2 && std::hypot(route[k - 2].x - q.x, route[k - 2].y - q.y) < 1e-9) return 0;  // two turns on a spot
+        st.back().out = q.yaw;
+      } else {
+        st.push_back({q.x, q.y, q.yaw, q.yaw});
+      }
+    }
+    // Per segment (station k - 1 -> k): faced along it (0 no, 1 forward, -1 backward).
+    std::vector<int> faced;
+    const auto facing = [](const Station& a, const Station& b) {
+      const double along = std::atan2(b.y - a.y, b.x - a.x);
+      if (std::abs(angle_difference(a.out, b.in)) > 1e-6) return 0;
+      if (std::abs(angle_difference(along, a.out)) < 1e-3) return 1;
+      return std::abs(angle_difference(wrap_angle(along + pi), a.out)) < 1e-3 ? -1 : 0;
+    };
+    // A faced walk longer than `split` gets stations along it, which may then bend it (a walk
+    // round a corner as a polygon, not one square turn).
+    constexpr double split = 0.3;
+    {
+      std::vector<Station> all{st.front()};
+      faced.assign(1, 0);
+      for (std::size_t k = 1; k < st.size(); ++k) {
+        const Station &a = st[k - 1], &b = st[k];
+        const int f = facing(a, b);
+        const double d = std::hypot(b.x - a.x, b.y - a.y);
+        const int pieces = f ? static_cast<int>(std::ceil(d / split)) : 1;
+        for (int c = 1; c < pieces; ++c) {
+          const double t = static_cast<double>(c) / pieces;
+          all.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.out, a.out});
+          faced.push_back(f);
+        }
+        all.push_back(b);
+        faced.push_back(f);
+      }
+      st.swap(all);
+    }
+    const std::size_t n = st.size();
+    if (n < 3) return 0;
+    const auto pose_in = [](const Station& s) { return Pose2{s.x, s.y, s.in}; };
+    const auto pose_out = [](const Station& s) { return Pose2{s.x, s.y, s.out}; };
+    // Steps and the motions to check of station k's turn and the segments on either side of it.
+    const auto local_steps = [&](const std::vector<Station>& s, std::size_t k) {
+      return real_steps(pose_in(s[k - 1]), pose_out(s[k - 1])) + real_steps(pose_out(s[k - 1]), pose_in(s[k])) +
+             real_steps(pose_in(s[k]), pose_out(s[k])) + real_steps(pose_out(s[k]), pose_in(s[k + 1])) +
+             real_steps(pose_in(s[k + 1]), pose_out(s[k + 1]));
+    };
+    const auto local_valid = [&](const std::vector<Station>& s, std::size_t k) {
+      return m.validator.check_motion(pose_in(s[k - 1]), pose_out(s[k - 1])) &&
+             m.validator.check_motion(pose_out(s[k - 1]), pose_in(s[k])) &&
+             m.validator.check_motion(pose_in(s[k]), pose_out(s[k])) &&
+             m.validator.check_motion(pose_out(s[k]), pose_in(s[k + 1])) &&
+             m.validator.check_motion(pose_in(s[k + 1]), pose_out(s[k + 1]));
+    };
+    const auto local_length = [&](const std::vector<Station>& s, std::size_t k) {
+      return std::hypot(s[k].x - s[k - 1].x, s[k].y - s[k - 1].y) + std::hypot(s[k + 1].x - s[k].x, s[k + 1].y - s[k].y);
+    };
+    // Station k moved to (x, y): the faced segments turn with it.
+    std::vector<Station> trial;
+    const auto moved = [&](std::size_t k, double x, double y) {
+      trial = st;
+      trial[k].x = x, trial[k].y = y;
+      for (const std::size_t seg : {k, k + 1}) {
+        if (!faced[seg]) continue;
+        Station &a = trial[seg - 1], &b = trial[seg];
+        const double h = wrap_angle(std::atan2(b.y - a.y, b.x - a.x) + (faced[seg] < 0 ? pi : 0.0));
+        a.out = h, b.in = h;
+      }
+    };
+    double saved = 0;
+    constexpr int rounds = 8;
+    constexpr double min_move = 0.01;  // m: a move shorter than this is not tried
+    for (int round = 0; round < rounds; ++round) {
+      bool improved = false;
+      for (std::size_t k = 1; k + 1 < n; ++k) {
+        // The nearest point of the straight line between the neighbours.
+        const double ax = st[k - 1].x, ay = st[k - 1].y, bx = st[k + 1].x, by = st[k + 1].y;
+        const double dx = bx - ax, dy = by - ay, dd = dx * dx + dy * dy;
+        const double t = dd > 0 ? std::clamp(((st[k].x - ax) * dx + (st[k].y - ay) * dy) / dd, 0.0, 1.0) : 0.0;
+        const double qx = ax + t * dx - st[k].x, qy = ay + t * dy - st[k].y;
+        const double steps0 = local_steps(st, k), length0 = local_length(st, k);
+        for (double f = 1.0; f * std::hypot(qx, qy) >= min_move; f *= 0.5) {
+          const double x = st[k].x + f * qx, y = st[k].y + f * qy;
+          if (std::hypot(x - ax, y - ay) < min_move || std::hypot(x - bx, y - by) < min_move) continue;
+          moved(k, x, y);
+          const double length1 = local_length(trial, k);
+          if (!(local_steps(trial, k) <= steps0 + 1e-9 && length1 < length0 - 1e-4)) continue;
+          if (!local_valid(trial, k)) continue;
+          saved += length0 - length1;
+          st.swap(trial);
+          improved = true;
+          break;
+        }
+      }
+      if (!improved) break;
+    }
+    // The pieces' steps are rounded up one by one, so a station that bends its walk a little costs
+    // a whole step to turn: a station goes where the walk straight between its neighbours (faced
+    // as both of its walks were, else turning as it goes) takes fewer steps.
+    for (std::size_t k = 1; k + 1 < st.size();) {
+      const Station &a = st[k - 1], &c = st[k + 1];
+      const double before = steps(pose_in(a), pose_out(a)) + steps(pose_out(a), pose_in(st[k])) +
+                            steps(pose_in(st[k]), pose_out(st[k])) + steps(pose_out(st[k]), pose_in(c)) +
+                            steps(pose_in(c), pose_out(c));
+      const int f = faced[k] == faced[k + 1] ? faced[k] : 0;
+      Station a2 = a, c2 = c;
+      if (f) {
+        const double h = wrap_angle(std::atan2(c.y - a.y, c.x - a.x) + (f < 0 ? pi : 0.0));
+        a2.out = h, c2.in = h;
+      }
+      const double after = steps(pose_in(a2), pose_out(a2)) + steps(pose_out(a2), pose_in(c2)) + steps(pose_in(c2), pose_out(c2));
+      if (after < before && m.validator.check_motion(pose_in(a2), pose_out(a2)) &&
+          m.validator.check_motion(pose_out(a2), pose_in(c2)) && m.validator.check_motion(pose_in(c2), pose_out(c2))) {
+        st[k - 1] = a2, st[k + 1] = c2;
+        st.erase(st.begin() + static_cast<std::ptrdiff_t>(k));
+        faced.erase(faced.begin() + static_cast<std::ptrdiff_t>(k));
+        faced[k] = f;
+        if (k > 1) --k;
+      } else {
+        ++k;
+      }
+    }
+    const std::size_t left = st.size();
+    if (saved == 0) return 0;
+    std::vector<Pose2>& out = m.walked;
+    out.clear();
+    for (std::size_t k = 0; k < left; ++k) {
+      const Station& s = st[k];
+      // A station that neither turns nor bends its walk goes.
+      if (k > 0 && k + 1 < left && faced[k] && faced[k] == faced[k + 1] &&
+          std::abs(angle_difference(s.in, s.out)) < 1e-9 && std::abs(angle_difference(st[k - 1].out, s.in)) < 1e-9)
+        continue;
+      out.push_back(pose_in(s));
+      if (std::abs(angle_difference(s.in, s.out)) > 1e-9) out.push_back(pose_out(s));
+    }
+    out.front() = route.front();
+    out.back() = route.back();
+    const double length0 = [&] {
+      double l = 0;
+      for (std::size_t k = 1; k < route.size(); ++k) l += std::hypot(route[k].x - route[k - 1].x, route[k].y - route[k - 1].y);
+      return l;
+    }();
+    double length1 = 0;
+    for (std::size_t k = 1; k < out.size(); ++k) length1 += std::hypot(out[k].x - out[k - 1].x, out[k].y - out[k - 1].y);
+    // The pieces' steps are rounded up one by one: the whole may take a step or two more.
+    if (!(length1 < length0 - 1e-4) || route_steps(out) > route_steps(route) || !check_route(out)) return 0;
+    route.assign(out.begin(), out.end());
+    return length0 - length1;
   }
 
   /// Keeps where a route's waypoints are and chooses the heading the robot has at each interior
@@ -626,6 +796,10 @@ class RoutePlanner {
   /// Centre increments the footstep planner takes from a to b (walking/footsteps.hpp).
   double steps(const Pose2& a, const Pose2& b) const {
     return centre_increments(a, b, params_.forward_step, params_.backward_step, params_.lateral_step, params_.turn_step);
+  }
+  /// The same before rounding up to whole steps.
+  double real_steps(const Pose2& a, const Pose2& b) const {
+    return centre_increments_real(a, b, params_.forward_step, params_.backward_step, params_.lateral_step, params_.turn_step);
   }
 
   // Reduction, shortcuts, reduction, then the re-check of the final route. `straight_first`: the
