@@ -227,6 +227,20 @@ TEMPLATE_TEST_CASE("a walk round a table's corner is pulled in", "[walking][rout
     CHECK(std::abs(angle_difference(std::atan2(q.y - p.y, q.x - p.x), p.yaw)) < 1e-6);
   }
 
+  SECTION("with the robot's footstep model, the footstep planner takes no more steps") {
+    RouteParams rp = drchubo_step_limits();
+    rp.footstep_model = drchubo::footstep_params();
+    RoutePlanner<TestType> counted(b, v, room, rp);
+    std::vector<Pose2> l{from, corner, turned, to};
+    const auto all_clear = [](Foot, const Pose2&) { return true; };
+    const auto was = plan_footsteps(l, drchubo::footstep_params(), all_clear);
+    REQUIRE(was.ok());
+    CHECK(counted.pull_tight(l) > 0.4);
+    const auto now = plan_footsteps(l, drchubo::footstep_params(), all_clear);
+    REQUIRE(now.ok());
+    CHECK(now.steps.size() <= was.steps.size());
+    require_route_clear(b, v, room, l);
+  }
   SECTION("a straight walk and a planner without step limits are left as they were") {
     std::vector<Pose2> straight{turned, to};
     CHECK(planner.pull_tight(straight) == 0);

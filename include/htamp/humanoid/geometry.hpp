@@ -105,6 +105,7 @@ class HumanoidGeometry {
     rp.backward_step = footsteps_.max_backward;
     rp.lateral_step = footsteps_.max_lateral;
     rp.turn_step = footsteps_.max_turn;
+    rp.footstep_model = footsteps_;
     rp.shortcut_attempts = params_.route_shortcuts;
     rp.shorten_attempts = std::max<std::size_t>(200, 4 * params_.route_shortcuts);
     rp.star_straight_first = params_.route_straight_first;
@@ -593,7 +594,8 @@ class HumanoidGeometry {
   /// volume when holding) by RRT-connect and its shortcuts, up to `tries` times (with
   /// `until_near_straight`, not once the walk is within a fifth of turning, walking straight and
   /// turning), each walked facing where it goes
-  /// (RoutePlanner::walk_forward); the one with the fewest footstep increments is returned. A
+  /// (RoutePlanner::walk_forward); the one with the fewest footstep increments is returned, its
+  /// corners pulled in (RoutePlanner::pull_tight). A
   /// search route came through the star roadmap's centre, or was planned with other fields on, so
   /// it may go round an obstacle the long way.
   std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
@@ -625,6 +627,7 @@ class HumanoidGeometry {
       const Pose2 s = planner.turning_room(a, params_.turning_room_reach).value_or(a);
       const Pose2 e = planner.turning_room(b, params_.turning_room_reach).value_or(b);
       if (!(s == a) || !(e == b)) try_walk(s, e);
+      planner.pull_tight(route);  // the chosen walk's corners pulled in
       if (remember_walks_) {  // the fewest-step walk between these ends in this world so far
         auto [it, fresh] = best_walks_.try_emplace(WalkKey{a.x, a.y, a.yaw, b.x, b.y, b.yaw, holding, holding ? grasp : 0, fields_on}, route);
         if (!fresh && planner.route_steps(it->second) < best) route = it->second;

@@ -56,8 +56,13 @@ struct RouteParams {
   /// volume at the sampled poses only.
   bool cover_edges = true;
   /// The robot's step limits (its FootstepParams' max_forward, max_backward, max_lateral and
-  /// max_turn: stance-centre advance per step), for walk_forward; 0: unknown.
+  /// max_turn: stance-centre advance per step), for walk_forward, choose_headings and pull_tight; 0: unknown.
   double forward_step = 0, backward_step = 0, lateral_step = 0, turn_step = 0;
+  /// The robot's footstep model, where known: pull_tight then also moves the waypoints of walks
+  /// that turn as they go, and keeps a result only where plan_footsteps (footprints not checked)
+  /// takes no more footsteps than before. A walk that turns while it sidesteps can break a step
+  /// limit at the feet and be walked in twice the increments centre_increments counts.
+  std::optional<FootstepParams> footstep_model;
 };
 
 struct RouteResult {
@@ -423,20 +428,24 @@ class RoutePlanner {
     for (std::size_t k = 1; k < out.size(); ++k) after += steps(out[k - 1], out[k]);
     if (after < before && check_route(out)) route.assign(out.begin(), out.end());
     choose_headings(route);
-    pull_tight(route);
     return before - route_steps(route);
   }
 
-  /// Pulls a walked route's corners in: each waypoint between the two ends moves toward the
-  /// straight line between its neighbours (all the way, or a half, a quarter, ... of it), where
-  /// that takes no more steps, shortens the route, and every motion it changes passes the edge
-  /// check. A walk that faced along its segment (or straight away from it) still does, so the
-  /// turns on the spot at both of its ends change with it; any other segment keeps its headings.
-  /// walk_forward turns only at the waypoints RRT-connect gave it and at poses on its segments, so
-  /// a walk round a table's corner went out square (an L) and came back; and a stance that could
-  /// not turn stepped straight back until it could, where backing out at a slant is shorter.
-  /// Returns the metres saved; 0 and `route` as it was without step limits, when a waypoint
-  /// holds more than one turn, or when nothing is shorter.
+  /// Pulls a walked route's corners in. Each waypoint between two walks that face along
+  /// themselves (or straight away) moves toward the straight line between its neighbours, or
+  /// along either walk (all the way, half, a quarter, ...) where that shortens the route, takes no
+  /// more steps before rounding, and every motion it changes passes the edge check; the walks turn
+  /// with it, and so do the turns on the spot at their ends. Faced walks longer than 0.3 m are
+  /// split first, so a walk round a corner bends as a polygon. Then, as each motion's steps are
+  /// rounded up on their own, a waypoint moves 1 to 4 cm where that saves a whole step, and one
+  /// that a single faced walk between its neighbours skips in fewer steps goes. A walk that turns
+  /// as it goes (not faced) keeps its headings, and its waypoints move only with
+  /// RouteParams::footstep_model, whose footstep count must then not grow. Why: walk_forward turns only
+  /// at RRT-connect's waypoints and at poses on its segments, so a walk round a table's corner went
+  /// out square (an L) and came back, and a stance that could not turn stepped straight back past
+  /// where the next walk returns. Returns the metres saved; 0 and `route` as it was without step
+  /// limits, when a waypoint holds more than one turn, or when the result is not shorter in no
+  /// more steps.
   double pull_tight(std::vector<Pose2>& route) {
     Impl& m = *impl_;
     if (!has_step_limits() || route.size() < 3) return 0;
@@ -454,6 +463,8 @@ class RoutePlanner {
         st.push_back({q.x, q.y, q.yaw, q.yaw});
       }
     }
+    // Segments that are not faced are changed only where the result's footsteps are counted.
+    const bool counted = params_.footstep_model.has_value();
     // Per segment (station k - 1 -> k): faced along it (0 no, 1 forward, -1 backward).
     std::vector<int> faced;
     const auto facing = [](const Station& a, const Station& b) {
@@ -521,36 +532,77 @@ class RoutePlanner {
     for (int round = 0; round < rounds; ++round) {
       bool improved = false;
       for (std::size_t k = 1; k + 1 < n; ++k) {
+        if (!counted && (!faced[k] || !faced[k + 1])) continue;
         // The nearest point of the straight line between the neighbours.
         const double ax = st[k - 1].x, ay = st[k - 1].y, bx = st[k + 1].x, by = st[k + 1].y;
         const double dx = bx - ax, dy = by - ay, dd = dx * dx + dy * dy;
         const double t = dd > 0 ? std::clamp(((st[k].x - ax) * dx + (st[k].y - ay) * dy) / dd, 0.0, 1.0) : 0.0;
-        const double qx = ax + t * dx - st[k].x, qy = ay + t * dy - st[k].y;
+        // Toward it, or along either of the station's walks (a stance stepped straight back from
+        // a table until it could turn, where the next walk comes back past it).
+        const std::array<std::array<double, 2>, 3> toward{{{ax + t * dx - st[k].x, ay + t * dy - st[k].y},
+                                                          {0.5 * (ax - st[k].x), 0.5 * (ay - st[k].y)},
+                                                          {0.5 * (bx - st[k].x), 0.5 * (by - st[k].y)}}};
         const double steps0 = local_steps(st, k), length0 = local_length(st, k);
-        for (double f = 1.0; f * std::hypot(qx, qy) >= min_move; f *= 0.5) {
-          const double x = st[k].x + f * qx, y = st[k].y + f * qy;
-          if (std::hypot(x - ax, y - ay) < min_move || std::hypot(x - bx, y - by) < min_move) continue;
-          moved(k, x, y);
-          const double length1 = local_length(trial, k);
-          if (!(local_steps(trial, k) <= steps0 + 1e-9 && length1 < length0 - 1e-4)) continue;
-          if (!local_valid(trial, k)) continue;
-          saved += length0 - length1;
-          st.swap(trial);
-          improved = true;
-          break;
+        bool moved_k = false;
+        for (const auto& [qx, qy] : toward) {
+          for (double f = 1.0; !moved_k && f * std::hypot(qx, qy) >= min_move; f *= 0.5) {
+            const double x = st[k].x + f * qx, y = st[k].y + f * qy;
+            if (std::hypot(x - ax, y - ay) < min_move || std::hypot(x - bx, y - by) < min_move) continue;
+            moved(k, x, y);
+            const double length1 = local_length(trial, k);
+            if (!(local_steps(trial, k) <= steps0 + 1e-9 && length1 < length0 - 1e-4)) continue;
+            if (!local_valid(trial, k)) continue;
+            saved += length0 - length1;
+            st.swap(trial);
+            moved_k = improved = true;
+          }
+          if (moved_k) break;
         }
       }
       if (!improved) break;
     }
     // The pieces' steps are rounded up one by one, so a station that bends its walk a little costs
-    // a whole step to turn: a station goes where the walk straight between its neighbours (faced
-    // as both of its walks were, else turning as it goes) takes fewer steps.
+    // a whole step to turn. First a station moves a centimetre or few where that saves a whole
+    // step; then a station goes where the walk straight between its neighbours, faced as both of
+    // its walks were, takes fewer steps.
+    const auto whole_steps = [&](const std::vector<Station>& s, std::size_t k) {
+      return steps(pose_in(s[k - 1]), pose_out(s[k - 1])) + steps(pose_out(s[k - 1]), pose_in(s[k])) +
+             steps(pose_in(s[k]), pose_out(s[k])) + steps(pose_out(s[k]), pose_in(s[k + 1])) +
+             steps(pose_in(s[k + 1]), pose_out(s[k + 1]));
+    };
+    for (int round = 0; round < 3 && saved > 0; ++round) {
+      bool improved = false;
+      for (std::size_t k = 1; k + 1 < n; ++k) {
+        if (!counted && (!faced[k] || !faced[k + 1])) continue;
+        const double steps0 = whole_steps(st, k);
+        bool moved_k = false;
+        for (const double r : {0.01, 0.02, 0.04}) {
+          for (int d = 0; d < 8 && !moved_k; ++d) {
+            const double x = st[k].x + r * std::cos(d * 0.25 * pi), y = st[k].y + r * std::sin(d * 0.25 * pi);
+            if (std::hypot(x - st[k - 1].x, y - st[k - 1].y) < min_move || std::hypot(x - st[k + 1].x, y - st[k + 1].y) < min_move)
+              continue;
+            moved(k, x, y);
+            if (whole_steps(trial, k) < steps0 && local_valid(trial, k)) {
+              saved += local_length(st, k) - local_length(trial, k);
+              st.swap(trial);
+              moved_k = improved = true;
+            }
+          }
+          if (moved_k) break;
+        }
+      }
+      if (!improved) break;
+    }
     for (std::size_t k = 1; k + 1 < st.size();) {
       const Station &a = st[k - 1], &c = st[k + 1];
       const double before = steps(pose_in(a), pose_out(a)) + steps(pose_out(a), pose_in(st[k])) +
                             steps(pose_in(st[k]), pose_out(st[k])) + steps(pose_out(st[k]), pose_in(c)) +
                             steps(pose_in(c), pose_out(c));
       const int f = faced[k] == faced[k + 1] ? faced[k] : 0;
+      if (!f && !counted) {
+        ++k;
+        continue;
+      }
       Station a2 = a, c2 = c;
       if (f) {
         const double h = wrap_angle(std::atan2(c.y - a.y, c.x - a.x) + (f < 0 ? pi : 0.0));
@@ -591,7 +643,14 @@ class RoutePlanner {
     double length1 = 0;
     for (std::size_t k = 1; k < out.size(); ++k) length1 += std::hypot(out[k].x - out[k - 1].x, out[k].y - out[k - 1].y);
     // The pieces' steps are rounded up one by one: the whole may take a step or two more.
-    if (!(length1 < length0 - 1e-4) || route_steps(out) > route_steps(route) || !check_route(out)) return 0;
+    if (!(length1 < length0 - 1e-4) || route_steps(out) > route_steps(route)) return 0;
+    if (counted) {
+      const auto all_clear = [](Foot, const Pose2&) { return true; };
+      const FootstepResult now = plan_footsteps(out, *params_.footstep_model, all_clear);
+      const FootstepResult was = plan_footsteps(route, *params_.footstep_model, all_clear);
+      if (!now.ok() || (was.ok() && now.steps.size() > was.steps.size())) return 0;
+    }
+    if (!check_route(out)) return 0;
     route.assign(out.begin(), out.end());
     return length0 - length1;
   }
