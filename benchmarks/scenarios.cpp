@@ -94,6 +94,7 @@ struct Cell {
   // longest route over each lower bound of its ends (the disc, the body); walking actions right
   // after another, summed.
   std::vector<double> footstep_ratio, disc_ratio, body_ratio;
+  int routes = 0, routes_within_disc = 0, routes_within_body = 0;  // over every solved plan's routes
   int walks_after_walks = 0;
 };
 
@@ -192,6 +193,9 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         cell.disc_ratio.push_back(q.worst_disc_ratio);
         cell.body_ratio.push_back(q.worst_body_ratio);
         cell.walks_after_walks += q.walks_after_walks;
+        cell.routes += q.routes;
+        cell.routes_within_disc += q.routes_within_disc;
+        cell.routes_within_body += q.routes_within_body;
         std::fprintf(stderr, "    %.0f footsteps, %.2f of the bound; longest route over its lower bounds: disc %.2f, body %.2f\n",
                      q.footsteps, q.footstep_ratio(), q.worst_disc_ratio, q.worst_body_ratio);
         if (out.sample_seconds > 0) cell.overhead.push_back(out.plan.stats.planning_time_s / out.sample_seconds);
@@ -222,6 +226,10 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       bench::figure((key + "_route_ratio_max").c_str(), bench::max_of(cell.disc_ratio));
       bench::figure((key + "_route_body_ratio_max").c_str(), bench::max_of(cell.body_ratio));
       bench::figure((key + "_walks_after_walks").c_str(), cell.walks_after_walks);
+      if (cell.routes > 0) {
+        bench::figure((key + "_routes_within_disc_pct").c_str(), 100.0 * cell.routes_within_disc / cell.routes);
+        bench::figure((key + "_routes_within_body_pct").c_str(), 100.0 * cell.routes_within_body / cell.routes);
+      }
       if (set.optimize > 0) {
         bench::figure((key + "_first_s").c_str(), bench::median(cell.first_s));
         bench::figure((key + "_first_execution_s").c_str(), bench::median(cell.first_execution_s));
@@ -309,12 +317,16 @@ int main(int argc, char** argv) {
               "along it, turning on the spot; a passage the walking box fits facing neither way is walked at the heading that\n"
               "fits and costs the fewest steps); route/disc, route/body: the largest route over a lower bound on the shortest\n"
               "route between its ends: the path of the disc inscribed in the plan's walking box, and of the walking body itself\n"
-              "turning only where it fits (benchmarks/support/plan_quality.hpp)\n");
+              "turning only where it fits (benchmarks/support/plan_quality.hpp); within %.2f: the share of all the plans'\n"
+              "routes that are at most %.2f times each bound (disc / body)\n",
+              bench::route_ratio_line, bench::route_ratio_line);
   const bool compare = set.threads.size() > 1;
   std::printf("%-8s %-8s %-9s %-10s %7s %8s %18s %8s %12s %6s %14s %10s %8s %11s %9s", "robot", "scenario", "strategy", "search",
               "threads", "success", "time median (MAD)", "p90", "plan length", "paper", "footsteps ms", "footsteps", "per m",
               "execution", "overhead");
-  std::printf(" %13s %10s %10s", "steps/bound", "route/disc", "route/body");
+  char within[32];
+  std::snprintf(within, sizeof within, "within %.2f", bench::route_ratio_line);
+  std::printf(" %13s %10s %10s %13s", "steps/bound", "route/disc", "route/body", within);
   if (set.optimize > 0) std::printf(" %16s %14s", "first plan after", "its execution");
   if (compare) std::printf(" %10s", "same plan");
   std::printf("\n");
@@ -336,6 +348,8 @@ int main(int argc, char** argv) {
     if (c.solved > 0)
       std::printf(" %6.2f (%4.2f) %10.2f %10.2f", bench::median(c.footstep_ratio), bench::max_of(c.footstep_ratio),
                   bench::max_of(c.disc_ratio), bench::max_of(c.body_ratio));
+    if (c.solved > 0 && c.routes > 0)
+      std::printf(" %5.0f / %3.0f %%", 100.0 * c.routes_within_disc / c.routes, 100.0 * c.routes_within_body / c.routes);
     if (set.optimize > 0 && !c.first_s.empty())
       std::printf(" %14.2f s %12.0f s", bench::median(c.first_s), bench::median(c.first_execution_s));
     if (compare && c.compared > 0) std::printf(" %6d/%-3d", c.same, c.compared);

@@ -468,6 +468,9 @@ inline double planar_length(const std::vector<htamp::Pose2>& r) {
   return m;
 }
 
+/// Issue 15's line for a route: at most this many times a lower bound between its ends.
+inline constexpr double route_ratio_line = 1.15;
+
 /// What the yardsticks say of one plan.
 struct WalkQuality {
   double footsteps = 0, footstep_bound = 0;  ///< the plan's footsteps, and the sum of its routes' bounds
@@ -475,6 +478,9 @@ struct WalkQuality {
   /// The largest route length over each lower bound of its ends (routes > 5 cm): the disc
   /// inscribed in the plan file's walking box, and the body (BodyRouteBound).
   double worst_disc_ratio = 0, worst_body_ratio = 0;
+  /// Routes judged (> 5 cm), and how many of them are at most route_ratio_line times each (finite)
+  /// bound.
+  int routes = 0, routes_within_disc = 0, routes_within_body = 0;
   int walks_after_walks = 0;        ///< walking actions that directly follow another
   double footstep_ratio() const { return footstep_bound > 0 ? footsteps / footstep_bound : 0; }
 };
@@ -518,9 +524,12 @@ inline WalkQuality walk_quality(const htamp::io::Scenario& sc, const htamp::io::
     q.route_metres += len;
     if (len < 0.05) continue;
     const double disc = shortest_disc_route(sc, states[i], r, route->front(), route->back());
+    ++q.routes;
     if (disc > 1e-9 && std::isfinite(disc)) q.worst_disc_ratio = std::max(q.worst_disc_ratio, len / disc);
+    if (std::isfinite(disc) && len <= route_ratio_line * disc) ++q.routes_within_disc;
     const double lower = body_route_bound(sc, states[i], body).shortest(route->front(), route->back());
     if (lower > 1e-9 && std::isfinite(lower)) q.worst_body_ratio = std::max(q.worst_body_ratio, len / lower);
+    if (std::isfinite(lower) && len <= route_ratio_line * lower) ++q.routes_within_body;
   }
   return q;
 }

@@ -84,3 +84,25 @@ TEST_CASE("The body's route bound: a body in a niche it fits only facing one way
   // Facing east the body does not fit at all: that end is refused.
   CHECK(bound.shortest(deep, Pose2{0.5, 1.5, 0.0}) == inf);
 }
+
+TEST_CASE("A plan's walks judged against issue 15's route line: each route counted within or not",
+          "[bench][quality]") {
+  // Two walks in an open 4 x 3 m room: one straight (the bounds' own length), one that goes
+  // 1 m out of its way to come back to its start's side (2.4 m where 1 m does).
+  const auto sc = room(4, 3);
+  htamp::io::Plan plan;
+  plan.walking_geometry.box = std::array<double, 2>{0.651, 0.906};
+  const Pose2 a{1.0, 1.5, 0.0}, b{2.0, 1.5, 0.0}, c{2.5, 2.2, 0.0}, d{1.0, 1.5, 0.0};
+  htamp::io::MoveAction straight{a, b, {a, b}};
+  htamp::io::MoveAction detour{b, d, {b, c, Pose2{c.x, c.y, 3.0}, Pose2{d.x, d.y, 3.0}, d}};
+  plan.actions = {straight, detour};
+  htamp::walking::FootstepParams p;
+  p.max_forward = 0.15, p.max_backward = 0.12, p.max_lateral = 0.025, p.max_turn = 0.2;
+  const htamp::bench::WalkQuality q = htamp::bench::walk_quality(sc, plan, p, body);
+  CHECK(q.routes == 2);
+  CHECK(q.routes_within_disc == 1);
+  CHECK(q.routes_within_body == 1);
+  CHECK(q.worst_disc_ratio > 1.5);
+  CHECK(q.worst_body_ratio > 1.5);
+  CHECK(q.walks_after_walks == 1);
+}
