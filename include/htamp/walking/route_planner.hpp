@@ -432,20 +432,20 @@ class RoutePlanner {
   }
 
   /// Pulls a walked route's corners in. Each waypoint between two walks that face along
-  /// themselves (or straight away) moves toward the straight line between its neighbours, or
-  /// along either walk (all the way, half, a quarter, ...) where that shortens the route, takes no
-  /// more steps before rounding, and every motion it changes passes the edge check; the walks turn
-  /// with it, and so do the turns on the spot at their ends. Faced walks longer than 0.3 m are
-  /// split first, so a walk round a corner bends as a polygon. Then, as each motion's steps are
-  /// rounded up on their own, a waypoint moves 1 to 4 cm where that saves a whole step, and one
-  /// that a single faced walk between its neighbours skips in fewer steps goes. A walk that turns
-  /// as it goes (not faced) keeps its headings, and its waypoints move only with
-  /// RouteParams::footstep_model, whose footstep count must then not grow. Why: walk_forward turns only
-  /// at RRT-connect's waypoints and at poses on its segments, so a walk round a table's corner went
-  /// out square (an L) and came back, and a stance that could not turn stepped straight back past
-  /// where the next walk returns. Returns the metres saved; 0 and `route` as it was without step
-  /// limits, when a waypoint holds more than one turn, or when the result is not shorter in no
-  /// more steps.
+  /// themselves (or straight away) moves toward the straight line between its neighbours (all the
+  /// way, half, a quarter, ...) or halfway toward either neighbour (or a half, a quarter of that):
+  /// the first of those moves that shortens the route, takes no more steps before rounding, and
+  /// whose changed motions all pass the edge check. The walks turn with it, and so do the turns on
+  /// the spot at their ends. Faced walks longer than 0.3 m are split first, so a walk round a
+  /// corner bends as a polygon. Then, as each motion's steps are rounded up on their own, a
+  /// waypoint moves 1 to 4 cm where that saves a whole step, and one goes where a single walk
+  /// between its neighbours takes fewer steps. A walk that turns as it goes (not faced) keeps its
+  /// headings; its waypoints move only with RouteParams::footstep_model, and the footstep
+  /// planner's count must then not grow. Why: walk_forward turns only at RRT-connect's waypoints
+  /// and at poses on its segments, so a walk round a table's corner went out square (an L) and
+  /// came back, and a stance that could not turn stepped straight back past where the next walk
+  /// returns. Returns the metres saved; 0 and `route` as it was without step limits, when a
+  /// waypoint holds more than one turn, or when the result is not shorter in no more steps.
   double pull_tight(std::vector<Pose2>& route) {
     Impl& m = *impl_;
     if (!has_step_limits() || route.size() < 3) return 0;
@@ -570,7 +570,8 @@ class RoutePlanner {
              steps(pose_in(s[k]), pose_out(s[k])) + steps(pose_out(s[k]), pose_in(s[k + 1])) +
              steps(pose_in(s[k + 1]), pose_out(s[k + 1]));
     };
-    for (int round = 0; round < 3 && saved > 0; ++round) {
+    if (saved == 0) return 0;
+    for (int round = 0; round < 3; ++round) {
       bool improved = false;
       for (std::size_t k = 1; k + 1 < n; ++k) {
         if (!counted && (!faced[k] || !faced[k + 1])) continue;
@@ -621,14 +622,12 @@ class RoutePlanner {
       }
     }
     const std::size_t left = st.size();
-    if (saved == 0) return 0;
     std::vector<Pose2>& out = m.walked;
     out.clear();
     for (std::size_t k = 0; k < left; ++k) {
       const Station& s = st[k];
-      // A station that neither turns nor bends its walk goes.
-      if (k > 0 && k + 1 < left && faced[k] && faced[k] == faced[k + 1] &&
-          std::abs(angle_difference(s.in, s.out)) < 1e-9 && std::abs(angle_difference(st[k - 1].out, s.in)) < 1e-9)
+      // A station between two walks faced the same way that does not turn does not bend either: it goes.
+      if (k > 0 && k + 1 < left && faced[k] && faced[k] == faced[k + 1] && std::abs(angle_difference(s.in, s.out)) < 1e-9)
         continue;
       out.push_back(pose_in(s));
       if (std::abs(angle_difference(s.in, s.out)) > 1e-9) out.push_back(pose_out(s));
@@ -642,7 +641,7 @@ class RoutePlanner {
     }();
     double length1 = 0;
     for (std::size_t k = 1; k < out.size(); ++k) length1 += std::hypot(out[k].x - out[k - 1].x, out[k].y - out[k - 1].y);
-    // The pieces' steps are rounded up one by one: the whole may take a step or two more.
+    // Kept where shorter in no more increments (each motion's rounded up on its own) and footsteps.
     if (!(length1 < length0 - 1e-4) || route_steps(out) > route_steps(route)) return 0;
     if (counted) {
       const auto all_clear = [](Foot, const Pose2&) { return true; };
