@@ -213,9 +213,9 @@ TEMPLATE_TEST_CASE("a walk round a table's corner is pulled in", "[walking][rout
   const double before = length(route), steps_before = planner.route_steps(route);
   const double saved = planner.pull_tight(route);
   INFO("length " << before << " -> " << length(route) << ", steps " << steps_before << " -> " << planner.route_steps(route));
-  CHECK(saved > 0.4);  // 3.2 m to 2.59 m when written, in 30 steps as before
-  CHECK(length(route) == Approx(before - saved).margin(1e-9));
-  CHECK(planner.route_steps(route) <= steps_before);
+  CHECK(length(route) < before - 0.4);  // 3.2 m to 2.59 m when written, in 30 steps as before
+  CHECK(saved == steps_before - planner.route_steps(route));
+  CHECK(saved >= 0);
   CHECK(route.front() == from);
   CHECK(route.back() == to);
   require_route_clear(b, v, room, route);
@@ -235,11 +235,30 @@ TEMPLATE_TEST_CASE("a walk round a table's corner is pulled in", "[walking][rout
     const auto all_clear = [](Foot, const Pose2&) { return true; };
     const auto was = plan_footsteps(l, drchubo::footstep_params(), all_clear);
     REQUIRE(was.ok());
-    CHECK(counted.pull_tight(l) > 0.4);
+    CHECK(counted.pull_tight(l) >= 0);
+    CHECK(length(l) < before - 0.4);
     const auto now = plan_footsteps(l, drchubo::footstep_params(), all_clear);
     REQUIRE(now.ok());
     CHECK(now.steps.size() <= was.steps.size());
     require_route_clear(b, v, room, l);
+  }
+  SECTION("with the robot's footstep model, a small turn between two walks is made while walking") {
+    // North of the crate, two faced walks with a 0.1 rad turn on the spot between them: 8 + 1 +
+    // 9 increments, where walking into the turn takes 8 + 9.
+    RouteParams rp = drchubo_step_limits();
+    rp.footstep_model = drchubo::footstep_params();
+    RoutePlanner<TestType> counted(b, v, room, rp);
+    const Pose2 s0{0.8, 4.3, 0.0}, s1{2.0, 4.3, 0.0}, s1t{2.0, 4.3, 0.1}, s2{2.0 + 1.2 * std::cos(0.1), 4.3 + 1.2 * std::sin(0.1), 0.1};
+    std::vector<Pose2> bent{s0, s1, s1t, s2};
+    REQUIRE(counted.check_route(bent));
+    const auto all_clear = [](Foot, const Pose2&) { return true; };
+    const std::size_t was = plan_footsteps(bent, drchubo::footstep_params(), all_clear).steps.size();
+    const double merged = counted.pull_tight(bent);
+    CHECK(merged >= 1);
+    CHECK(plan_footsteps(bent, drchubo::footstep_params(), all_clear).steps.size() < was);
+    CHECK(bent.front() == s0);
+    CHECK(bent.back() == s2);
+    require_route_clear(b, v, room, bent);
   }
   SECTION("a straight walk and a planner without step limits are left as they were") {
     std::vector<Pose2> straight{turned, to};

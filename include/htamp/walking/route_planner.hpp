@@ -444,8 +444,10 @@ class RoutePlanner {
   /// planner's count must then not grow. Why: walk_forward turns only at RRT-connect's waypoints
   /// and at poses on its segments, so a walk round a table's corner went out square (an L) and
   /// came back, and a stance that could not turn stepped straight back past where the next walk
-  /// returns. Returns the metres saved; 0 and `route` as it was without step limits, when a
-  /// waypoint holds more than one turn, or when the result is not shorter in no more steps.
+  /// returns. With the footstep model, a small turn on the spot is also made while walking into
+  /// or out of its station where that takes fewer steps. Returns the steps saved (route_steps);
+  /// `route` is left as it was (0) without step limits, when a waypoint holds more than one turn,
+  /// or unless the result is shorter in no more steps or takes fewer and is no longer.
   double pull_tight(std::vector<Pose2>& route) {
     Impl& m = *impl_;
     if (!has_step_limits() || route.size() < 3) return 0;
@@ -526,7 +528,7 @@ class RoutePlanner {
         a.out = h, b.in = h;
       }
     };
-    double saved = 0;
+    double pulled = 0;  // metres, by the moves toward the line
     constexpr int rounds = 8;
     constexpr double min_move = 0.01;  // m: a move shorter than this is not tried
     for (int round = 0; round < rounds; ++round) {
@@ -552,7 +554,7 @@ class RoutePlanner {
             const double length1 = local_length(trial, k);
             if (!(local_steps(trial, k) <= steps0 + 1e-9 && length1 < length0 - 1e-4)) continue;
             if (!local_valid(trial, k)) continue;
-            saved += length0 - length1;
+            pulled += length0 - length1;
             st.swap(trial);
             moved_k = improved = true;
           }
@@ -570,8 +572,7 @@ class RoutePlanner {
              steps(pose_in(s[k]), pose_out(s[k])) + steps(pose_out(s[k]), pose_in(s[k + 1])) +
              steps(pose_in(s[k + 1]), pose_out(s[k + 1]));
     };
-    if (saved == 0) return 0;
-    for (int round = 0; round < 3; ++round) {
+    for (int round = 0; round < 3 && pulled > 0; ++round) {
       bool improved = false;
       for (std::size_t k = 1; k + 1 < n; ++k) {
         if (!counted && (!faced[k] || !faced[k + 1])) continue;
@@ -584,7 +585,7 @@ class RoutePlanner {
               continue;
             moved(k, x, y);
             if (whole_steps(trial, k) < steps0 && local_valid(trial, k)) {
-              saved += local_length(st, k) - local_length(trial, k);
+              pulled += local_length(st, k) - local_length(trial, k);
               st.swap(trial);
               moved_k = improved = true;
             }
@@ -593,6 +594,22 @@ class RoutePlanner {
         }
       }
       if (!improved) break;
+    }
+    // A small turn on the spot made while walking instead, into the station or out of it (a walk
+    // that turns as it goes, so only where its footsteps are counted).
+    for (std::size_t k = 1; counted && k + 1 < n; ++k) {
+      if (std::abs(angle_difference(st[k].in, st[k].out)) < 1e-9) continue;
+      const double steps0 = whole_steps(st, k);
+      for (const bool into : {true, false}) {
+        trial = st;
+        if (into) trial[k].in = trial[k].out;
+        else trial[k].out = trial[k].in;
+        if (whole_steps(trial, k) < steps0 && local_valid(trial, k)) {
+          faced[into ? k : k + 1] = 0;
+          st.swap(trial);
+          break;
+        }
+      }
     }
     for (std::size_t k = 1; k + 1 < st.size();) {
       const Station &a = st[k - 1], &c = st[k + 1];
@@ -641,8 +658,11 @@ class RoutePlanner {
     }();
     double length1 = 0;
     for (std::size_t k = 1; k < out.size(); ++k) length1 += std::hypot(out[k].x - out[k - 1].x, out[k].y - out[k - 1].y);
-    // Kept where shorter in no more increments (each motion's rounded up on its own) and footsteps.
-    if (!(length1 < length0 - 1e-4) || route_steps(out) > route_steps(route)) return 0;
+    // Kept where shorter in no more increments (each motion's rounded up on its own), or in fewer
+    // and no longer, and then in no more footsteps.
+    const double steps_before = route_steps(route), steps_after = route_steps(out);
+    const bool shorter = length1 < length0 - 1e-4 && steps_after <= steps_before;
+    if (!shorter && !(steps_after < steps_before && length1 <= length0 + 1e-9)) return 0;
     if (counted) {
       const auto all_clear = [](Foot, const Pose2&) { return true; };
       const FootstepResult now = plan_footsteps(out, *params_.footstep_model, all_clear);
@@ -651,7 +671,7 @@ class RoutePlanner {
     }
     if (!check_route(out)) return 0;
     route.assign(out.begin(), out.end());
-    return length0 - length1;
+    return steps_before - steps_after;
   }
 
   /// Keeps where a route's waypoints are and chooses the heading the robot has at each interior
