@@ -627,7 +627,7 @@ class HumanoidGeometry {
       const Pose2 s = planner.turning_room(a, params_.turning_room_reach).value_or(a);
       const Pose2 e = planner.turning_room(b, params_.turning_room_reach).value_or(b);
       if (!(s == a) || !(e == b)) try_walk(s, e);
-      planner.pull_tight(route);  // the chosen walk's corners pulled in
+      best -= planner.pull_tight(route);  // the chosen walk's corners pulled in
       if (remember_walks_) {  // the fewest-step walk between these ends in this world so far
         auto [it, fresh] = best_walks_.try_emplace(WalkKey{a.x, a.y, a.yaw, b.x, b.y, b.yaw, holding, holding ? grasp : 0, fields_on}, route);
         if (!fresh && planner.route_steps(it->second) < best) route = it->second;

@@ -500,11 +500,18 @@ class RoutePlanner {
     if (n < 3) return 0;
     const auto pose_in = [](const Station& s) { return Pose2{s.x, s.y, s.in}; };
     const auto pose_out = [](const Station& s) { return Pose2{s.x, s.y, s.out}; };
-    // Steps and the motions to check of station k's turn and the segments on either side of it.
+    // Steps (by `cost`: real_steps or steps) and the motions to check of station k's turn, the
+    // segments on either side of it and its neighbours' turns.
+    const auto window = [&](const std::vector<Station>& s, std::size_t k, auto cost) {
+      return cost(pose_in(s[k - 1]), pose_out(s[k - 1])) + cost(pose_out(s[k - 1]), pose_in(s[k])) +
+             cost(pose_in(s[k]), pose_out(s[k])) + cost(pose_out(s[k]), pose_in(s[k + 1])) +
+             cost(pose_in(s[k + 1]), pose_out(s[k + 1]));
+    };
     const auto local_steps = [&](const std::vector<Station>& s, std::size_t k) {
-      return real_steps(pose_in(s[k - 1]), pose_out(s[k - 1])) + real_steps(pose_out(s[k - 1]), pose_in(s[k])) +
-             real_steps(pose_in(s[k]), pose_out(s[k])) + real_steps(pose_out(s[k]), pose_in(s[k + 1])) +
-             real_steps(pose_in(s[k + 1]), pose_out(s[k + 1]));
+      return window(s, k, [&](const Pose2& a, const Pose2& b) { return real_steps(a, b); });
+    };
+    const auto whole_steps = [&](const std::vector<Station>& s, std::size_t k) {
+      return window(s, k, [&](const Pose2& a, const Pose2& b) { return steps(a, b); });
     };
     const auto local_valid = [&](const std::vector<Station>& s, std::size_t k) {
       return m.validator.check_motion(pose_in(s[k - 1]), pose_out(s[k - 1])) &&
@@ -567,11 +574,6 @@ class RoutePlanner {
     // a whole step to turn. First a station moves a centimetre or few where that saves a whole
     // step; then a station goes where the walk straight between its neighbours, faced as both of
     // its walks were, takes fewer steps.
-    const auto whole_steps = [&](const std::vector<Station>& s, std::size_t k) {
-      return steps(pose_in(s[k - 1]), pose_out(s[k - 1])) + steps(pose_out(s[k - 1]), pose_in(s[k])) +
-             steps(pose_in(s[k]), pose_out(s[k])) + steps(pose_out(s[k]), pose_in(s[k + 1])) +
-             steps(pose_in(s[k + 1]), pose_out(s[k + 1]));
-    };
     for (int round = 0; round < 3 && pulled > 0; ++round) {
       bool improved = false;
       for (std::size_t k = 1; k + 1 < n; ++k) {
@@ -613,9 +615,7 @@ class RoutePlanner {
     }
     for (std::size_t k = 1; k + 1 < st.size();) {
       const Station &a = st[k - 1], &c = st[k + 1];
-      const double before = steps(pose_in(a), pose_out(a)) + steps(pose_out(a), pose_in(st[k])) +
-                            steps(pose_in(st[k]), pose_out(st[k])) + steps(pose_out(st[k]), pose_in(c)) +
-                            steps(pose_in(c), pose_out(c));
+      const double before = whole_steps(st, k);
       const int f = faced[k] == faced[k + 1] ? faced[k] : 0;
       if (!f && !counted) {
         ++k;
@@ -651,13 +651,12 @@ class RoutePlanner {
     }
     out.front() = route.front();
     out.back() = route.back();
-    const double length0 = [&] {
+    const auto planar_length = [](const std::vector<Pose2>& r) {
       double l = 0;
-      for (std::size_t k = 1; k < route.size(); ++k) l += std::hypot(route[k].x - route[k - 1].x, route[k].y - route[k - 1].y);
+      for (std::size_t k = 1; k < r.size(); ++k) l += std::hypot(r[k].x - r[k - 1].x, r[k].y - r[k - 1].y);
       return l;
-    }();
-    double length1 = 0;
-    for (std::size_t k = 1; k < out.size(); ++k) length1 += std::hypot(out[k].x - out[k - 1].x, out[k].y - out[k - 1].y);
+    };
+    const double length0 = planar_length(route), length1 = planar_length(out);
     // Kept where shorter in no more increments (each motion's rounded up on its own), or in fewer
     // and no longer, and then in no more footsteps.
     const double steps_before = route_steps(route), steps_after = route_steps(out);
