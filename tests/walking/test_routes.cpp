@@ -135,6 +135,29 @@ TEMPLATE_TEST_CASE("routes clear the world with the walking volume at every pose
 // Two walks one after the other, joined and shortened as one (the planner's consecutive walks): the
 // joined route is shorter than the two together, keeps its ends and clears the world; a route that
 // does not pass the check is refused and left as it was.
+TEMPLATE_TEST_CASE("a pose said to turn freely is clear at every heading", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  furnish(b);
+  RoutePlanner<TestType> planner(b, drchubo_volume(), room, drchubo_step_limits());
+  int freely = 0, fits_not_freely = 0;
+  for (double x = 0.3; x < 8; x += 0.1)
+    for (double y = 0.3; y < 5; y += 0.1) {
+      const Pose2 q{x, y, 0.0};
+      if (planner.turns_freely(q)) {
+        ++freely;
+        for (int k = 0; k < 128; ++k) {
+          INFO("at " << x << " " << y << " heading bin " << k);
+          REQUIRE(planner.is_valid(Pose2{x, y, -pi + k * pi / 64}));
+        }
+      } else if (planner.is_valid(q)) {
+        ++fits_not_freely;
+      }
+    }
+  CHECK(freely > 1000);          // most of the room is open
+  CHECK(fits_not_freely > 100);  // by the tables, the crate and the walls it only fits
+}
+
 TEMPLATE_TEST_CASE("routes walked one after the other are shortened as one", "[walking][route]",
                    backends::PrimitiveBackend, backends::FclBackend) {
   TestType b;
@@ -324,8 +347,21 @@ TEMPLATE_TEST_CASE("a walk between two tables facing each other turns where it c
   CHECK(route.front() == from);
   CHECK(route.back() == to);
   CHECK(planner.route_steps(route) < 45);  // turn round (16), walk 2 m (14), and the short steps out and in
-}
 
+  SECTION("it steps back from the table no further than the turn needs") {
+    // The volume turns round clear of table_a from 0.515 m off its edge (the half-diagonal, plus
+    // the check's margin): 0.215 m back from the stance, 0.30 m on the coarse 15 cm steps back.
+    const Pose2 side{3.0, 1.0, -pi / 2};
+    std::vector<Pose2> out{from, side};
+    REQUIRE(planner.check_route(out));
+    planner.walk_forward(out);
+    require_route_clear(b, v, room, out);
+    REQUIRE(out.size() >= 3);
+    const double back = std::hypot(out[1].x - from.x, out[1].y - from.y);
+    CHECK(back > 0.2);
+    CHECK(back < 0.26);
+  }
+}
 
 // From a table, out through a doorway, to a post (the swap scenario's walk from table B to its
 // switch, seed 20, as the search planned it): the volume can turn neither in the doorway nor by the

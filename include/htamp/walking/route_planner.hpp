@@ -107,6 +107,12 @@ struct Scene {
     return r;
   }
   double delta = 0;  // growth of every horizontal side (see the header comment)
+  // An upright capsule that holds the volume at every heading about the base (radius
+  // corner_radius, its straight part over the boxes' heights), centred `turn_z` above the floor:
+  // turns_freely. A capsule, not a cylinder, so that both backends test it against boxes exactly
+  // without FCL (and the primitive backend takes cylinders as capsules anyway).
+  collision::Shape turn_shape = collision::Capsule{};
+  double turn_z = 0;
 
   void set_volume(const WalkingVolume& v, double resolution, double yaw_weight, bool cover_edges) {
     delta = cover_edges ? std::max(1.0, v.planar_radius() / yaw_weight) * 0.5 * resolution : 0.0;
@@ -125,6 +131,27 @@ struct Scene {
       corners_of(held, held_corners);
       corner_radius = std::max(corner_radius, radius_of(held_corners));
     }
+    double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+    const auto heights = [&](const VolumeShape& s) {
+      const Vector3 h = s.box.half_extents();
+      for (int i = 0; i < 8; ++i) {
+        const double z = (s.base_T_shape * Vector3((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(), (i & 4 ? 1 : -1) * h.z())).z();
+        z_lo = std::min(z_lo, z), z_hi = std::max(z_hi, z);
+      }
+    };
+    heights(v.body);
+    if (v.held) heights(*v.held);
+    turn_shape = collision::Capsule{corner_radius, z_hi - z_lo};
+    turn_z = 0.5 * (z_lo + z_hi);
+  }
+  /// The volume turns on the spot at `p` to any heading: the capsule about it is inside the room
+  /// and clear (one query instead of one per 0.05 rad of the turn; false says nothing).
+  bool turns_freely(const Pose2& p) const {
+    const double r = corner_radius;
+    if (!(p.x - r > room.x_min && p.x + r < room.x_max && p.y - r > room.y_min && p.y + r < room.y_max)) return false;
+    Isometry3 world_T_turn = Isometry3::Identity();
+    world_T_turn.translation() << p.x, p.y, turn_z;
+    return !backend->shape_hits_world(turn_shape, world_T_turn, std::span<const collision::ObjectId>(ignore));
   }
   bool inside_room(double c, double s, const Pose2& p, const std::array<Vector2, 8>& pts) const {
     for (const Vector2& q : pts) {
@@ -181,6 +208,9 @@ class RoutePlanner {
     std::vector<Pose2> path;
     std::vector<double> cum;
     std::vector<Pose2> walked, pieces;  // walk_forward's scratch
+    // turn_points' straight steps back from a waypoint (15, 30, 45 cm): unknown (-1), blocked (0)
+    // or clear (1), kept for one walk_forward call, which asks of each waypoint many times.
+    std::vector<std::pair<Pose2, std::array<signed char, 3>>> steps_back;
 
     Impl(const B& backend, const WalkingVolume& volume, const RoomBounds& room, const RouteParams& p)
         : space(room.x_min, room.x_max, room.y_min, room.y_max, p.yaw_weight),
@@ -214,6 +244,10 @@ class RoutePlanner {
 
   /// The volume at `p` (grown by edge_margin()) is inside the room and clear of the world.
   bool is_valid(const Pose2& p) const { return impl_->scene.valid(p); }
+  /// The volume turns on the spot at `p` to every heading, as one query tells: the capsule about
+  /// the base that holds it at any heading is inside the room and clear. False says only that the
+  /// capsule is not (the turn may still fit).
+  bool turns_freely(const Pose2& p) const { return impl_->scene.turns_freely(p); }
   /// Every edge of `route` passes the edge check at the planner's resolution.
   bool check_route(const std::vector<Pose2>& route) {
     return plan::check_path(impl_->space, impl_->validator, route);
@@ -229,6 +263,7 @@ class RoutePlanner {
   std::optional<Pose2> turning_room(const Pose2& at, double reach) {
     constexpr double step = 0.05;  // m between the poses tried
     const auto turns = [&](const Pose2& q) {
+      if (turns_freely(q)) return true;
       for (int k = 0; k < 8; ++k)
         if (!is_valid(Pose2{q.x, q.y, wrap_angle(q.yaw + k * 0.25 * pi)})) return false;
       return true;
@@ -340,6 +375,7 @@ class RoutePlanner {
     Impl& m = *impl_;
     const RouteParams& p = params_;
     if (!has_step_limits() || route.size() < 2 || !check_route(route)) return 0;
+    m.steps_back.clear();
     // A long segment that turns as it goes is walked partly sideways, and where the volume cannot
     // turn near its ends (a doorway, a table) no facing walk replaces it whole: it is cut into
     // pieces of at most `piece` metres at poses on it (already checked), so that the walk can
@@ -837,13 +873,15 @@ class RoutePlanner {
   /// turns either way and once where it turns both ways. A walk faces one way all along, so by a
   /// table where only the short turn (to walk away backwards) fits, the point a little further out
   /// where the long one fits too is what lets it meet a far end that can only be faced forwards.
-  /// Any may be missing.
+  /// Each point found is then brought back toward `end` 2.5 cm at a time while it still turns (a
+  /// stance 17 cm from where it can turn steps back 17.5 cm, not 30). Any may be missing.
   std::array<std::optional<Pose2>, 4> turn_points(const Pose2& end, const Pose2& other, double heading) {
     Impl& m = *impl_;
     std::array<std::optional<Pose2>, 4> found;
     const double d = std::hypot(other.x - end.x, other.y - end.y);
     // both: the volume turns there to face along the segment and to face away from it.
     const auto turns = [&](const Pose2& q, bool both) {
+      if (turns_freely(q)) return true;
       const bool along = m.validator.check_motion(q, Pose2{q.x, q.y, heading});
       if (along && !both) return true;
       const bool away = m.validator.check_motion(q, Pose2{q.x, q.y, wrap_angle(heading + pi)});
@@ -851,23 +889,53 @@ class RoutePlanner {
     };
     for (const bool both : {false, true}) {
       std::optional<Pose2>& on_segment = found[both ? 2 : 0];
+      const auto on_segment_at = [&](double off) {
+        const double t = off / d;
+        return Pose2{end.x + t * (other.x - end.x), end.y + t * (other.y - end.y),
+                     wrap_angle(end.yaw + t * angle_difference(end.yaw, other.yaw))};
+      };
+      double previous = 0;
       for (int k = 0; !on_segment; ++k) {
         const double off = k == 0 ? 0.0 : k == 1 ? 0.05 : 0.1 * (k - 1);
         if (off > d / 2) break;
-        const double t = off / d;
-        const Pose2 q{end.x + t * (other.x - end.x), end.y + t * (other.y - end.y),
-                      wrap_angle(end.yaw + t * angle_difference(end.yaw, other.yaw))};
-        if (turns(q, both)) on_segment = q;
+        if (turns(on_segment_at(off), both)) {
+          // The nearest point that turns (2.5 cm apart), as for the step back below.
+          double least = off;
+          for (double o = off - 0.025; o > previous + 1e-9 && turns(on_segment_at(o), both); o -= 0.025) least = o;
+          on_segment = on_segment_at(least);
+        }
+        previous = off;
       }
-      for (const double back : {0.15, 0.30, 0.45}) {
-        const Pose2 q = end * Pose2{-back, 0.0, 0.0};
-        if (m.validator.check_motion(end, q) && m.validator.check_motion(q, end) && turns(q, both)) {
-          found[both ? 3 : 1] = q;
+      // A straight step back clear to `back` is clear to any shorter one: only the turns are
+      // checked on the way back in.
+      static constexpr std::array<double, 3> backs{0.15, 0.30, 0.45};
+      std::array<signed char, 3>& clear = steps_back_from(end);
+      previous = 0;
+      for (std::size_t k = 0; k < backs.size(); ++k) {
+        const Pose2 q = end * Pose2{-backs[k], 0.0, 0.0};
+        if (clear[k] < 0) clear[k] = m.validator.check_motion(end, q) ? 1 : 0;
+        if (!clear[k]) break;  // a longer step back passes through this one
+        if (turns(q, both)) {
+          // The least step back that turns (2.5 cm apart): no further out than the turn needs.
+          double least = backs[k];
+          for (double b = backs[k] - 0.025; b > previous + 1e-9 && turns(end * Pose2{-b, 0.0, 0.0}, both); b -= 0.025)
+            least = b;
+          found[both ? 3 : 1] = end * Pose2{-least, 0.0, 0.0};
           break;
         }
+        previous = backs[k];
       }
     }
     return found;
+  }
+
+  /// turn_points' memo of the straight steps back from `end` (Impl::steps_back).
+  std::array<signed char, 3>& steps_back_from(const Pose2& end) {
+    auto& memo = impl_->steps_back;
+    for (auto& [at, clear] : memo)
+      if (at == end) return clear;
+    memo.push_back({end, {-1, -1, -1}});
+    return memo.back().second;
   }
 
   /// Centre increments the footstep planner takes from a to b (walking/footsteps.hpp).
