@@ -843,10 +843,10 @@ class RoutePlanner {
   /// poses between a and b.
   double facing_walk(const Pose2& a, const Pose2& b, bool check_line, double bound, std::array<Pose2, 4>& via) {
     Impl& m = *impl_;
-    double best = std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity(), best_length = best;
     if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6) return best;
     const double along = std::atan2(b.y - a.y, b.x - a.x);
-    const std::array<std::optional<Pose2>, 4> starts = turn_points(a, b, along), ends = turn_points(b, a, along);
+    const std::array<std::optional<Pose2>, 6> starts = turn_points(a, b, along), ends = turn_points(b, a, along);
     for (const auto& s : starts)
       for (const auto& e : ends) {
         if (!s || !e || std::hypot(e->x - s->x, e->y - s->y) < 1e-6) continue;
@@ -854,12 +854,15 @@ class RoutePlanner {
         for (const double heading : {dir, wrap_angle(dir + pi)}) {
           const Pose2 turned{s->x, s->y, heading}, walked{e->x, e->y, heading};
           const double c = steps(a, *s) + steps(*s, turned) + steps(turned, walked) + steps(walked, *e) + steps(*e, b);
-          if (!(c < std::min(best, bound))) continue;
+          // Fewest steps, and of those the shortest walk.
+          const double length = std::hypot(s->x - a.x, s->y - a.y) + std::hypot(e->x - s->x, e->y - s->y) +
+                                std::hypot(b.x - e->x, b.y - e->y);
+          if (!(c < bound) || c > best || (c == best && !(length < best_length - 1e-9))) continue;
           if (check_line && !(m.validator.check_motion(a, *s) && m.validator.check_motion(*e, b))) continue;
           if (!m.validator.check_motion(*s, turned) || !m.validator.check_motion(turned, walked) ||
               !m.validator.check_motion(walked, *e))
             continue;
-          best = c;
+          best = c, best_length = length;
           via = {*s, turned, walked, *e};
         }
       }
@@ -873,11 +876,12 @@ class RoutePlanner {
   /// turns either way and once where it turns both ways. A walk faces one way all along, so by a
   /// table where only the short turn (to walk away backwards) fits, the point a little further out
   /// where the long one fits too is what lets it meet a far end that can only be faced forwards.
-  /// Each point found is then brought back toward `end` 2.5 cm at a time while it still turns (a
-  /// stance 17 cm from where it can turn steps back 17.5 cm, not 30). Any may be missing.
-  std::array<std::optional<Pose2>, 4> turn_points(const Pose2& end, const Pose2& other, double heading) {
+  /// The point along it is then brought back toward `end` 2.5 cm at a time while it still turns;
+  /// the step back is too, and both are kept (a stance 17 cm from where it can turn steps back
+  /// 17.5 cm, not only 30). Any may be missing.
+  std::array<std::optional<Pose2>, 6> turn_points(const Pose2& end, const Pose2& other, double heading) {
     Impl& m = *impl_;
-    std::array<std::optional<Pose2>, 4> found;
+    std::array<std::optional<Pose2>, 6> found;
     const double d = std::hypot(other.x - end.x, other.y - end.y);
     // both: the volume turns there to face along the segment and to face away from it.
     const auto turns = [&](const Pose2& q, bool both) {
@@ -916,11 +920,14 @@ class RoutePlanner {
         if (clear[k] < 0) clear[k] = m.validator.check_motion(end, q) ? 1 : 0;
         if (!clear[k]) break;  // a longer step back passes through this one
         if (turns(q, both)) {
-          // The least step back that turns (2.5 cm apart): no further out than the turn needs.
+          found[both ? 3 : 1] = q;
+          // And the least step back that turns (2.5 cm apart), no further out than the turn
+          // needs, beside it: the walk from it takes fewer steps, or the walk from the round
+          // figure does (its line, its steps' rounding), and walk_forward weighs both.
           double least = backs[k];
           for (double b = backs[k] - 0.025; b > previous + 1e-9 && turns(end * Pose2{-b, 0.0, 0.0}, both); b -= 0.025)
             least = b;
-          found[both ? 3 : 1] = end * Pose2{-least, 0.0, 0.0};
+          if (least < backs[k]) found[both ? 5 : 4] = end * Pose2{-least, 0.0, 0.0};
           break;
         }
         previous = backs[k];
