@@ -250,7 +250,10 @@ class RoutePlanner {
   bool turns_freely(const Pose2& p) const { return impl_->scene.turns_freely(p); }
   /// Every edge of `route` passes the edge check at the planner's resolution.
   bool check_route(const std::vector<Pose2>& route) {
-    return plan::check_path(impl_->space, impl_->validator, route);
+    if (route.empty() || !is_valid(route.front())) return false;
+    for (std::size_t k = 1; k < route.size(); ++k)
+      if (!motion_valid(route[k - 1], route[k])) return false;
+    return true;
   }
 
   /// The nearest pose, straight behind `at` or to either side of it at its heading and at most
@@ -281,7 +284,7 @@ class RoutePlanner {
           blocked[k] = true;
           continue;
         }
-        if (turns(q) && impl_->validator.check_motion(at, q)) return q;
+        if (turns(q) && motion_valid(at, q)) return q;
       }
     return std::nullopt;
   }
@@ -338,7 +341,7 @@ class RoutePlanner {
     m.path.clear();
     if (m.space.distance(from, to) == 0) {
       m.path.push_back(from);
-    } else if (params_.star_straight_first && m.validator.check_motion(from, to)) {
+    } else if (params_.star_straight_first && motion_valid(from, to)) {
       // The straight walk, where it is free, is what the star's chain would be shortened to at
       // best: no edges through the centre to plan, join, reduce and shortcut.
       m.path = {from, to};
@@ -444,7 +447,7 @@ class RoutePlanner {
       while (e + 1 < out.size() && std::hypot(out[e + 1].x - out[r].x, out[e + 1].y - out[r].y) < 1e-9)
         apart += steps(out[e], out[e + 1]), ++e;
       out[w++] = out[r];
-      const bool one_turn = e >= r + 2 && steps(out[r], out[e]) <= apart && m.validator.check_motion(out[r], out[e]);
+      const bool one_turn = e >= r + 2 && steps(out[r], out[e]) <= apart && motion_valid(out[r], out[e]);
       for (std::size_t k = one_turn ? e : r + 1; k <= e; ++k) out[w++] = out[k];
       r = e + 1;
     }
@@ -453,7 +456,7 @@ class RoutePlanner {
     // where the walk before it already turned, a turn split in two.
     for (std::size_t k = 1; k + 1 < out.size();) {
       if (steps(out[k - 1], out[k + 1]) <= steps(out[k - 1], out[k]) + steps(out[k], out[k + 1]) &&
-          m.validator.check_motion(out[k - 1], out[k + 1])) {
+          motion_valid(out[k - 1], out[k + 1])) {
         out.erase(out.begin() + static_cast<std::ptrdiff_t>(k));
         if (k > 1) --k;
       } else {
@@ -550,11 +553,11 @@ class RoutePlanner {
       return window(s, k, [&](const Pose2& a, const Pose2& b) { return steps(a, b); });
     };
     const auto local_valid = [&](const std::vector<Station>& s, std::size_t k) {
-      return m.validator.check_motion(pose_in(s[k - 1]), pose_out(s[k - 1])) &&
-             m.validator.check_motion(pose_out(s[k - 1]), pose_in(s[k])) &&
-             m.validator.check_motion(pose_in(s[k]), pose_out(s[k])) &&
-             m.validator.check_motion(pose_out(s[k]), pose_in(s[k + 1])) &&
-             m.validator.check_motion(pose_in(s[k + 1]), pose_out(s[k + 1]));
+      return motion_valid(pose_in(s[k - 1]), pose_out(s[k - 1])) &&
+             motion_valid(pose_out(s[k - 1]), pose_in(s[k])) &&
+             motion_valid(pose_in(s[k]), pose_out(s[k])) &&
+             motion_valid(pose_out(s[k]), pose_in(s[k + 1])) &&
+             motion_valid(pose_in(s[k + 1]), pose_out(s[k + 1]));
     };
     const auto local_length = [&](const std::vector<Station>& s, std::size_t k) {
       return std::hypot(s[k].x - s[k - 1].x, s[k].y - s[k - 1].y) + std::hypot(s[k + 1].x - s[k].x, s[k + 1].y - s[k].y);
@@ -663,8 +666,8 @@ class RoutePlanner {
         a2.out = h, c2.in = h;
       }
       const double after = steps(pose_in(a2), pose_out(a2)) + steps(pose_out(a2), pose_in(c2)) + steps(pose_in(c2), pose_out(c2));
-      if (after < before && m.validator.check_motion(pose_in(a2), pose_out(a2)) &&
-          m.validator.check_motion(pose_out(a2), pose_in(c2)) && m.validator.check_motion(pose_in(c2), pose_out(c2))) {
+      if (after < before && motion_valid(pose_in(a2), pose_out(a2)) &&
+          motion_valid(pose_out(a2), pose_in(c2)) && motion_valid(pose_in(c2), pose_out(c2))) {
         st[k - 1] = a2, st[k + 1] = c2;
         st.erase(st.begin() + static_cast<std::ptrdiff_t>(k));
         faced.erase(faced.begin() + static_cast<std::ptrdiff_t>(k));
@@ -781,7 +784,7 @@ class RoutePlanner {
       bool all_valid = true;
       for (std::size_t l = 0; l + 1 < layers; ++l) {
         char& k = known[l][best[l]][best[l + 1]];
-        if (k == 0) k = m.validator.check_motion(pose(l, best[l]), pose(l + 1, best[l + 1])) ? 1 : 2;
+        if (k == 0) k = motion_valid(pose(l, best[l]), pose(l + 1, best[l + 1])) ? 1 : 2;
         if (k == 2) all_valid = false;
       }
       if (!all_valid) continue;
@@ -832,6 +835,12 @@ class RoutePlanner {
   }
 
  private:
+  // The edge check (a is valid; b and every pose between pass), a turn on the spot where the
+  // volume turns freely answered by one query (turns_freely) instead of one per 0.05 rad.
+  bool motion_valid(const Pose2& a, const Pose2& b) {
+    if (a.x == b.x && a.y == b.y && turns_freely(a)) return true;
+    return impl_->validator.check_motion(a, b);
+  }
   bool has_step_limits() const {
     const RouteParams& p = params_;
     return p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0;
@@ -858,9 +867,9 @@ class RoutePlanner {
           const double length = std::hypot(s->x - a.x, s->y - a.y) + std::hypot(e->x - s->x, e->y - s->y) +
                                 std::hypot(b.x - e->x, b.y - e->y);
           if (!(c < bound) || c > best || (c == best && !(length < best_length - 1e-9))) continue;
-          if (check_line && !(m.validator.check_motion(a, *s) && m.validator.check_motion(*e, b))) continue;
-          if (!m.validator.check_motion(*s, turned) || !m.validator.check_motion(turned, walked) ||
-              !m.validator.check_motion(walked, *e))
+          if (check_line && !(motion_valid(a, *s) && motion_valid(*e, b))) continue;
+          if (!motion_valid(*s, turned) || !motion_valid(turned, walked) ||
+              !motion_valid(walked, *e))
             continue;
           best = c, best_length = length;
           via = {*s, turned, walked, *e};
@@ -886,9 +895,9 @@ class RoutePlanner {
     // both: the volume turns there to face along the segment and to face away from it.
     const auto turns = [&](const Pose2& q, bool both) {
       if (turns_freely(q)) return true;
-      const bool along = m.validator.check_motion(q, Pose2{q.x, q.y, heading});
+      const bool along = motion_valid(q, Pose2{q.x, q.y, heading});
       if (along && !both) return true;
-      const bool away = m.validator.check_motion(q, Pose2{q.x, q.y, wrap_angle(heading + pi)});
+      const bool away = motion_valid(q, Pose2{q.x, q.y, wrap_angle(heading + pi)});
       return both ? along && away : away;
     };
     for (const bool both : {false, true}) {
@@ -917,7 +926,7 @@ class RoutePlanner {
       previous = 0;
       for (std::size_t k = 0; k < backs.size(); ++k) {
         const Pose2 q = end * Pose2{-backs[k], 0.0, 0.0};
-        if (clear[k] < 0) clear[k] = m.validator.check_motion(end, q) ? 1 : 0;
+        if (clear[k] < 0) clear[k] = motion_valid(end, q) ? 1 : 0;
         if (!clear[k]) break;  // a longer step back passes through this one
         if (turns(q, both)) {
           found[both ? 3 : 1] = q;
@@ -959,7 +968,7 @@ class RoutePlanner {
   // shortcuts are made (shorten()).
   void finish(RouteResult& st, Rng& rng, const StopCondition& stop, bool straight_first = false) {
     Impl& m = *impl_;
-    if (straight_first && m.path.size() > 2 && m.validator.check_motion(m.path.front(), m.path.back())) {
+    if (straight_first && m.path.size() > 2 && motion_valid(m.path.front(), m.path.back())) {
       st.removed_vertices += m.path.size() - 2;
       m.path[1] = m.path.back();
       m.path.resize(2);
