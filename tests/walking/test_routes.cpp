@@ -349,8 +349,9 @@ TEMPLATE_TEST_CASE("a walk between two tables facing each other turns where it c
   CHECK(planner.route_steps(route) < 45);  // turn round (16), walk 2 m (14), and the short steps out and in
 
   SECTION("it steps back from the table no further than the turn needs") {
-    // The volume turns round clear of table_a from 0.515 m off its edge (the half-diagonal, plus
-    // the check's margin): 0.215 m back from the stance, 0.30 m on the coarse 15 cm steps back.
+    // The volume turns round clear of table_a from 0.515 m off its edge (the half-diagonal) plus
+    // the check's margin: some 0.23 m back from the stance, 0.25 m on 2.5 cm steps, 0.30 m on the
+    // round 15 cm ones.
     const Pose2 side{3.0, 1.0, -pi / 2};
     std::vector<Pose2> out{from, side};
     REQUIRE(planner.check_route(out));
