@@ -594,13 +594,19 @@ class HumanoidGeometry {
   /// volume when holding) by RRT-connect and its shortcuts, up to `tries` times (with
   /// `until_near_straight`, not once the walk is within a fifth of turning, walking straight and
   /// turning), each walked facing where it goes
-  /// (RoutePlanner::walk_forward); the one with the fewest footstep increments is returned, its
+  /// (RoutePlanner::walk_forward); the one with the fewest footstep increments (of those, the
+  /// shortest) is returned, its
   /// corners pulled in (RoutePlanner::pull_tight). A
   /// search route came through the star roadmap's centre, or was planned with other fields on, so
   /// it may go round an obstacle the long way.
   std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
                              Rng& rng, int tries = 2, bool until_near_straight = true) {
     if (route.size() < 2) return route;
+    const auto planar_length = [](const std::vector<Pose2>& r) {
+      double m = 0;
+      for (std::size_t k = 1; k < r.size(); ++k) m += std::hypot(r[k].x - r[k - 1].x, r[k].y - r[k - 1].y);
+      return m;
+    };
     in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) {
       planner.shorten(route, rng);
       planner.walk_forward(route);
@@ -619,7 +625,10 @@ class HumanoidGeometry {
         if (!(s == a)) alt.insert(alt.begin(), a);
         if (!(e == b)) alt.push_back(b);
         planner.walk_forward(alt);
-        if (const double c = planner.route_steps(alt); c < best && planner.check_route(alt)) best = c, route = alt;
+        // Fewest increments, and of those the shortest walk.
+        const double c = planner.route_steps(alt);
+        if ((c < best || (c == best && planar_length(alt) < planar_length(route) - 1e-9)) && planner.check_route(alt))
+          best = c, route = alt;
       };
       for (int k = 0; k < tries && (!until_near_straight || best > 1.2 * straight); ++k) try_walk(a, b);
       // An end in a gap that the volume fits only facing one way: stepped straight out of it to
