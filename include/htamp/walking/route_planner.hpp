@@ -886,8 +886,8 @@ class RoutePlanner {
   /// table where only the short turn (to walk away backwards) fits, the point a little further out
   /// where the long one fits too is what lets it meet a far end that can only be faced forwards.
   /// The point along it is then brought back toward `end` 2.5 cm at a time while it still turns;
-  /// the step back is too, and both are kept (a stance 17 cm from where it can turn steps back
-  /// 17.5 cm, not only 30). Any may be missing.
+  /// the step back is too, and both steps back are kept (a stance some 23 cm from where it can
+  /// turn steps back 25 cm, not only 30). Any may be missing.
   std::array<std::optional<Pose2>, 6> turn_points(const Pose2& end, const Pose2& other, double heading) {
     Impl& m = *impl_;
     std::array<std::optional<Pose2>, 6> found;
