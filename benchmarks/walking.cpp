@@ -11,6 +11,10 @@
 //       footsteps (walking/footsteps.hpp) for 100 routes of 3 to 8 m planned by RoutePlanner in a
 //       10 x 8 m room with a wall, tables and crates; each footprint checked against the world.
 //   volume_depth, volume_width, volume_height   the derived DRC-HUBO walking volume [m]
+//   turn_sampled_median_us, turn_capsule_median_us, turn_freely_share, turn_poses
+//       a turn on the spot at 1000 valid poses of that room: the volume at every 0.05 rad of a
+//       half turn (63 checks, what the edge check makes of it) against RoutePlanner::turns_freely's
+//       one capsule query, medians per pose; the share of poses the capsule answers for.
 
 #include <chrono>
 #include <cstdio>
@@ -172,8 +176,8 @@ struct Footsteps {
   double median_ms = -1, p90_ms = -1, route_median_ms = -1;
 };
 
-Footsteps bench_footsteps(const WalkingVolume& v) {
-  backends::FclBackend b;
+// The 10 x 8 m room: a wall with a doorway, two tables, two crates.
+void furnish(backends::FclBackend& b) {
   const double h = 2.5;
   b.add_object("wall_mid_s", col::Box{Vector3(0.2, 3.45, h)}, at(5.0, 3.45 / 2, h / 2));
   b.add_object("wall_mid_n", col::Box{Vector3(0.2, 8 - 4.55, h)}, at(5.0, (4.55 + 8) / 2, h / 2));
@@ -181,6 +185,47 @@ Footsteps bench_footsteps(const WalkingVolume& v) {
   b.add_object("table_2", col::Box{Vector3(1.2, 0.8, 0.75)}, at(7.3, 3.6, 0.375, 0.5));
   b.add_object("crate_1", col::Box{Vector3(0.6, 0.6, 1.0)}, at(1.5, 1.5, 0.5));
   b.add_object("crate_2", col::Box{Vector3(0.6, 0.6, 1.0)}, at(8.0, 6.5, 0.5));
+}
+
+struct Turns {
+  std::size_t poses = 0, freely = 0;
+  double sampled_us = -1, capsule_us = -1;
+};
+
+// A turn on the spot checked as the edge check samples it (the volume at every 0.05 rad of a half
+// turn, 63 poses, up to the first that hits) against RoutePlanner::turns_freely's one capsule query, at 1000 valid poses of
+// the room; medians per pose.
+Turns bench_turns(const WalkingVolume& v) {
+  backends::FclBackend b;
+  furnish(b);
+  RoutePlanner<backends::FclBackend> planner(b, v, RoomBounds{0, 10, 0, 8});
+  Rng rng(7);
+  Turns t;
+  std::vector<double> sampled, capsule;
+  volatile bool sink = false;  // keeps the answers
+  while (t.poses < 1000) {
+    const Pose2 q{uniform(rng, 0, 10), uniform(rng, 0, 8), uniform(rng, -pi, pi)};
+    if (!planner.is_valid(q)) continue;
+    ++t.poses;
+    auto t0 = Clock::now();
+    bool all = true;
+    for (int k = 1; k <= 63 && all; ++k) all = planner.is_valid(Pose2{q.x, q.y, wrap_angle(q.yaw + k * 0.05)});
+    sampled.push_back(1e3 * ms_since(t0));
+    t0 = Clock::now();
+    const bool freely = planner.turns_freely(q);
+    capsule.push_back(1e3 * ms_since(t0));
+    t.freely += freely;
+    sink = all || freely;
+  }
+  (void)sink;
+  t.sampled_us = bench::median(sampled);
+  t.capsule_us = bench::median(capsule);
+  return t;
+}
+
+Footsteps bench_footsteps(const WalkingVolume& v) {
+  backends::FclBackend b;
+  furnish(b);
   const RoomBounds room{0, 10, 0, 8};
   RoutePlanner<backends::FclBackend> planner(b, v, room);
   const FootstepParams p = drchubo::footstep_params();
@@ -222,6 +267,11 @@ int main() {
   const WalkingVolume v = derive_walking_volume(hubo_robot());
   const Footsteps f = bench_footsteps(v);
   const auto [s, s1] = bench_standing();
+  const Turns t = bench_turns(v);
+  bench::figure("turn_poses", static_cast<double>(t.poses));
+  bench::figure("turn_freely_share", static_cast<double>(t.freely) / static_cast<double>(t.poses));
+  bench::figure("turn_sampled_median_us", t.sampled_us);
+  bench::figure("turn_capsule_median_us", t.capsule_us);
   bench::figure("volume_depth", v.body.box.size.x());
   bench::figure("volume_width", v.body.box.size.y());
   bench::figure("volume_height", v.body.box.size.z());
