@@ -602,11 +602,6 @@ class HumanoidGeometry {
   std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
                              Rng& rng, int tries = 2, bool until_near_straight = true) {
     if (route.size() < 2) return route;
-    const auto planar_length = [](const std::vector<Pose2>& r) {
-      double m = 0;
-      for (std::size_t k = 1; k < r.size(); ++k) m += std::hypot(r[k].x - r[k - 1].x, r[k].y - r[k - 1].y);
-      return m;
-    };
     in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) {
       planner.shorten(route, rng);
       planner.walk_forward(route);
@@ -627,7 +622,7 @@ class HumanoidGeometry {
         planner.walk_forward(alt);
         // Fewest increments, and of those the shortest walk.
         const double c = planner.route_steps(alt);
-        if ((c < best || (c == best && planar_length(alt) < planar_length(route) - 1e-9)) && planner.check_route(alt))
+        if ((c < best || (c == best && walking::planar_length(alt) < walking::planar_length(route) - 1e-9)) && planner.check_route(alt))
           best = c, route = alt;
       };
       for (int k = 0; k < tries && (!until_near_straight || best > 1.2 * straight); ++k) try_walk(a, b);

@@ -65,6 +65,13 @@ struct RouteParams {
   std::optional<FootstepParams> footstep_model;
 };
 
+/// A route's length in the plane (m), turns on the spot counting nothing.
+inline double planar_length(const std::vector<Pose2>& route) {
+  double l = 0;
+  for (std::size_t k = 1; k < route.size(); ++k) l += std::hypot(route[k].x - route[k - 1].x, route[k].y - route[k - 1].y);
+  return l;
+}
+
 struct RouteResult {
   Status status = Status::Stopped;  ///< Solved, InvalidStart, InvalidGoal, Stopped, Cancelled or RecheckFailed
   plan::PlanResult rrt;           ///< of the direct RRT-connect call (zeros through the star)
@@ -690,11 +697,6 @@ class RoutePlanner {
     }
     out.front() = route.front();
     out.back() = route.back();
-    const auto planar_length = [](const std::vector<Pose2>& r) {
-      double l = 0;
-      for (std::size_t k = 1; k < r.size(); ++k) l += std::hypot(r[k].x - r[k - 1].x, r[k].y - r[k - 1].y);
-      return l;
-    };
     const double length0 = planar_length(route), length1 = planar_length(out);
     // Kept where shorter in no more increments (each motion's rounded up on its own), or in fewer
     // and no longer, and then in no more footsteps.
@@ -894,7 +896,6 @@ class RoutePlanner {
     const double d = std::hypot(other.x - end.x, other.y - end.y);
     // both: the volume turns there to face along the segment and to face away from it.
     const auto turns = [&](const Pose2& q, bool both) {
-      if (turns_freely(q)) return true;
       const bool along = motion_valid(q, Pose2{q.x, q.y, heading});
       if (along && !both) return true;
       const bool away = motion_valid(q, Pose2{q.x, q.y, wrap_angle(heading + pi)});
