@@ -293,6 +293,62 @@ TEMPLATE_TEST_CASE("a walk round a table's corner is pulled in", "[walking][rout
   }
 }
 
+// A corner between two walks facing along themselves is walked round on an arc, turning as it goes
+// (RoutePlanner::round_corners), not stopped at to turn on the spot.
+TEMPLATE_TEST_CASE("a corner between two faced walks is walked round, turning as it goes", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  furnish(b);
+  const WalkingVolume& v = drchubo_volume();
+  RouteParams rp = drchubo_step_limits();
+  rp.footstep_model = drchubo::footstep_params();
+  RoutePlanner<TestType> planner(b, v, room, rp);
+  // North of the crate and table_a: east 2 m, a quarter turn on the spot, south 1.8 m.
+  const Pose2 from{0.8, 4.2, 0.0}, corner{2.8, 4.2, 0.0}, turned{2.8, 4.2, -pi / 2}, to{2.8, 2.4, -pi / 2};
+  std::vector<Pose2> route{from, corner, turned, to};
+  REQUIRE(planner.check_route(route));
+  const auto all_clear = [](Foot, const Pose2&) { return true; };
+  const std::size_t footsteps_before = plan_footsteps(route, drchubo::footstep_params(), all_clear).steps.size();
+  const double steps_before = planner.route_steps(route), length_before = planar_length(route);
+  const double saved = planner.round_corners(route);
+  INFO("steps " << steps_before << " -> " << planner.route_steps(route) << ", length " << length_before << " -> "
+                << planar_length(route));
+  // 14 + 8 + 12 increments when written; the arc's 8 chords take the turn and 1.2 m of the walks.
+  CHECK(saved >= 6);
+  CHECK(saved == steps_before - planner.route_steps(route));
+  CHECK(planar_length(route) < length_before - 0.1);
+  CHECK(route.front() == from);
+  CHECK(route.back() == to);
+  CHECK(plan_footsteps(route, drchubo::footstep_params(), all_clear).steps.size() < footsteps_before);
+  require_route_clear(b, v, room, route);
+  // No turn on the spot is left, and each motion that turns as it goes is one increment.
+  for (std::size_t k = 1; k < route.size(); ++k) {
+    const Pose2 &p = route[k - 1], &q = route[k];
+    CHECK(std::hypot(q.x - p.x, q.y - p.y) > 1e-6);
+    if (std::abs(angle_difference(p.yaw, q.yaw)) > 1e-9) CHECK(centre_increments(p, q, drchubo::footstep_params()) == 1);
+  }
+
+  SECTION("where something stands inside the corner, the arc is tighter and clears it") {
+    // A pillar inside the corner, in the way of the wider arcs.
+    TestType tight;
+    furnish(tight);
+    tight.add_object("pillar", col::Box{Vector3(0.1, 0.1, 1.0)}, at(2.15, 3.55, 0.5));
+    RoutePlanner<TestType> blocked(tight, v, room, rp);
+    std::vector<Pose2> l{from, corner, turned, to};
+    REQUIRE(blocked.check_route(l));
+    const double tighter = blocked.round_corners(l);
+    CHECK(tighter >= 1);
+    CHECK(tighter < saved);
+    CHECK(planar_length(l) > planar_length(route));
+    require_route_clear(tight, v, room, l);
+  }
+  SECTION("a planner without step limits leaves the route as it was") {
+    std::vector<Pose2> l{from, corner, turned, to};
+    CHECK(RoutePlanner<TestType>(b, v, room).round_corners(l) == 0);
+    CHECK(l == std::vector<Pose2>{from, corner, turned, to});
+  }
+}
+
 // The headings of a route's interior waypoints chosen for the steps (RoutePlanner::choose_headings):
 // an arc planned with its headings twisted (as RRT-connect's samples leave them) is walked facing
 // along each piece, where it keeps every waypoint where it was and both ends as they were.

@@ -596,7 +596,7 @@ class HumanoidGeometry {
   /// turning), each walked facing where it goes
   /// (RoutePlanner::walk_forward); the one with the fewest footstep increments (of those, the
   /// shortest) is returned, its
-  /// corners pulled in (RoutePlanner::pull_tight). A
+  /// corners pulled in (RoutePlanner::pull_tight) and walked round (RoutePlanner::round_corners). A
   /// search route came through the star roadmap's centre, or was planned with other fields on, so
   /// it may go round an obstacle the long way.
   std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
@@ -631,7 +631,8 @@ class HumanoidGeometry {
       const Pose2 s = planner.turning_room(a, params_.turning_room_reach).value_or(a);
       const Pose2 e = planner.turning_room(b, params_.turning_room_reach).value_or(b);
       if (!(s == a) || !(e == b)) try_walk(s, e);
-      best -= planner.pull_tight(route);  // the chosen walk's corners pulled in
+      best -= planner.pull_tight(route);     // the chosen walk's corners pulled in
+      best -= planner.round_corners(route);  // and walked round, turning as it goes
       if (remember_walks_) {  // the fewest-step walk between these ends in this world so far
         auto [it, fresh] = best_walks_.try_emplace(WalkKey{a.x, a.y, a.yaw, b.x, b.y, b.yaw, holding, holding ? grasp : 0, fields_on}, route);
         if (!fresh && planner.route_steps(it->second) < best) route = it->second;

@@ -714,6 +714,90 @@ class RoutePlanner {
     return steps_before - steps_after;
   }
 
+  /// Walks round a route's corners instead of stopping at them to turn. Where a walk facing along
+  /// itself (or straight away from it) ends in a turn on the spot and the next walk faces the same
+  /// way along itself at the new heading, the corner is cut by a circular arc tangent to both
+  /// walks, walked in equal chords of one centre increment each that turn as they go (as
+  /// centre_increments counts a chord: at most turn_step of turn, forward_step or backward_step
+  /// along the heading and lateral_step across it, the heading swinging by half the chord's turn
+  /// either side of the chord). The turn's steps are then taken while walking: a quarter turn,
+  /// 8 steps on the spot, walked on an arc of 0.6 m radius, also covers the 0.6 m of each walk
+  /// nearest the corner, 8 steps of walking. Radii of 1.2, 0.9, 0.6, 0.45, 0.3 and 0.15 m are
+  /// tried, up to what the two walks' lengths allow; of those that take fewer increments the one
+  /// that saves most (the larger on a tie) whose chords pass the edge check is kept, with
+  /// RouteParams::footstep_model only where plan_footsteps (footprints not checked) then takes
+  /// fewer footsteps. Turns of more than 150 degrees stay on the spot. Returns the increments
+  /// saved; 0 and `route` as it was without step limits.
+  double round_corners(std::vector<Pose2>& route) {
+    if (!has_step_limits() || route.size() < 4) return 0;
+    const double before = route_steps(route);
+    const auto all_clear = [](Foot, const Pose2&) { return true; };
+    // A walk that faces along itself (sense +1) or straight away from it (-1); 0 otherwise.
+    const auto faced = [](const Pose2& a, const Pose2& b) {
+      const double d = std::hypot(b.x - a.x, b.y - a.y);
+      if (d < 1e-6 || std::abs(angle_difference(a.yaw, b.yaw)) > 1e-9) return 0;
+      const double off = std::abs(angle_difference(a.yaw, std::atan2(b.y - a.y, b.x - a.x)));
+      return off < 1e-3 ? 1 : pi - off < 1e-3 ? -1 : 0;
+    };
+    std::vector<Pose2> arc, trial;
+    for (std::size_t k = 1; k + 2 < route.size(); ++k) {
+      const Pose2 &in = route[k - 1], &corner = route[k], &turned = route[k + 1], &out = route[k + 2];
+      const int sense = faced(in, corner);
+      if (sense == 0 || faced(turned, out) != sense || std::hypot(turned.x - corner.x, turned.y - corner.y) > 1e-9) continue;
+      const double turn = angle_difference(corner.yaw, turned.yaw);
+      if (std::abs(turn) < 1e-6 || std::abs(turn) > 150.0 * pi / 180.0) continue;
+      const Vector2 u1 = Vector2(corner.x - in.x, corner.y - in.y).normalized();
+      const Vector2 u2 = Vector2(out.x - turned.x, out.y - turned.y).normalized();
+      const double leg1 = std::hypot(corner.x - in.x, corner.y - in.y), leg2 = std::hypot(out.x - turned.x, out.y - turned.y);
+      const double old_steps = steps(in, corner) + steps(corner, turned) + steps(turned, out);
+      const double tangent = std::tan(0.5 * std::abs(turn));  // tangent length per metre of radius
+      double best_saving = 0;
+      std::vector<Pose2> best_arc;
+      for (const double radius : {1.2, 0.9, 0.6, 0.45, 0.3, 0.15}) {
+        const double t = std::min({radius * tangent, leg1, leg2});
+        const double r = t / tangent;  // the largest radius up to `radius` that the walks allow
+        if (r < 0.1) continue;
+        const Vector2 p(corner.x, corner.y), a = p - t * u1;
+        const Vector2 normal = turn > 0 ? Vector2(-u1.y(), u1.x()) : Vector2(u1.y(), -u1.x());
+        const Vector2 centre = a + r * normal;
+        // Chords of one increment each.
+        const auto at = [&](double s) {
+          const double c = std::cos(s * turn), sn = std::sin(s * turn);
+          const Vector2 v = a - centre;
+          return Pose2{centre.x() + c * v.x() - sn * v.y(), centre.y() + sn * v.x() + c * v.y(), wrap_angle(corner.yaw + s * turn)};
+        };
+        int chords = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / params_.turn_step - 1e-9)));
+        while (chords < 64 && real_steps(at(0.0), at(1.0 / chords)) > 1.0 + 1e-9) ++chords;
+        arc.clear();
+        if (t < leg1 - 1e-9) arc.push_back(at(0.0));
+        for (int c = 1; c <= chords; ++c) arc.push_back(at(static_cast<double>(c) / chords));
+        arc.back() = Pose2{arc.back().x, arc.back().y, turned.yaw};
+        double new_steps = steps(in, arc.front());
+        for (std::size_t c = 1; c < arc.size(); ++c) new_steps += steps(arc[c - 1], arc[c]);
+        new_steps += steps(arc.back(), out);
+        const double saving = old_steps - new_steps;
+        if (!(saving > best_saving)) continue;
+        bool valid = motion_valid(in, arc.front());
+        for (std::size_t c = 1; c < arc.size() && valid; ++c) valid = motion_valid(arc[c - 1], arc[c]);
+        if (!valid || !motion_valid(arc.back(), out)) continue;
+        best_saving = saving;
+        best_arc = arc;
+      }
+      if (best_arc.empty()) continue;
+      trial.assign(route.begin(), route.begin() + static_cast<std::ptrdiff_t>(k));
+      trial.insert(trial.end(), best_arc.begin(), best_arc.end());
+      trial.insert(trial.end(), route.begin() + static_cast<std::ptrdiff_t>(k + 2), route.end());
+      if (params_.footstep_model) {
+        const FootstepResult now = plan_footsteps(trial, *params_.footstep_model, all_clear);
+        const FootstepResult was = plan_footsteps(route, *params_.footstep_model, all_clear);
+        if (!now.ok() || (was.ok() && now.steps.size() >= was.steps.size())) continue;
+      }
+      route.swap(trial);
+      k += best_arc.size() - 1;  // on to the walk after the arc
+    }
+    return before - route_steps(route);
+  }
+
   /// Keeps where a route's waypoints are and chooses the heading the robot has at each interior
   /// one, arriving and leaving (a turn on the spot between them): its planned heading, or facing
   /// along the segment before or after it or halfway between the two, or straight away from any of
