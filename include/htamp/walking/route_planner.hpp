@@ -752,6 +752,7 @@ class RoutePlanner {
       const double old_steps = steps(in, corner) + steps(corner, turned) + steps(turned, out);
       const double tangent = std::tan(0.5 * std::abs(turn));  // tangent length per metre of radius
       double best_saving = 0;
+      bool best_to_out = false;
       std::vector<Pose2> best_arc;
       for (const double radius : {1.2, 0.9, 0.6, 0.45, 0.3, 0.15}) {
         const double t = std::min({radius * tangent, leg1, leg2});
@@ -771,29 +772,33 @@ class RoutePlanner {
         arc.clear();
         if (t < leg1 - 1e-9) arc.push_back(at(0.0));
         for (int c = 1; c <= chords; ++c) arc.push_back(at(static_cast<double>(c) / chords));
-        arc.back() = Pose2{arc.back().x, arc.back().y, turned.yaw};
+        // The arc ends on the second walk, or at its end when the walk is no longer than the
+        // arc's tangent (then exactly there, not a round-off away from it).
+        const bool to_out = t >= leg2 - 1e-9;
+        arc.back() = to_out ? out : Pose2{arc.back().x, arc.back().y, turned.yaw};
         double new_steps = steps(in, arc.front());
         for (std::size_t c = 1; c < arc.size(); ++c) new_steps += steps(arc[c - 1], arc[c]);
-        new_steps += steps(arc.back(), out);
+        if (!to_out) new_steps += steps(arc.back(), out);
         const double saving = old_steps - new_steps;
         if (!(saving > best_saving)) continue;
         bool valid = motion_valid(in, arc.front());
         for (std::size_t c = 1; c < arc.size() && valid; ++c) valid = motion_valid(arc[c - 1], arc[c]);
-        if (!valid || !motion_valid(arc.back(), out)) continue;
+        if (!valid || (!to_out && !motion_valid(arc.back(), out))) continue;
         best_saving = saving;
         best_arc = arc;
+        best_to_out = to_out;
       }
       if (best_arc.empty()) continue;
       trial.assign(route.begin(), route.begin() + static_cast<std::ptrdiff_t>(k));
       trial.insert(trial.end(), best_arc.begin(), best_arc.end());
-      trial.insert(trial.end(), route.begin() + static_cast<std::ptrdiff_t>(k + 2), route.end());
+      trial.insert(trial.end(), route.begin() + static_cast<std::ptrdiff_t>(k + (best_to_out ? 3 : 2)), route.end());
       if (params_.footstep_model) {
         const FootstepResult now = plan_footsteps(trial, *params_.footstep_model, all_clear);
         const FootstepResult was = plan_footsteps(route, *params_.footstep_model, all_clear);
         if (!now.ok() || (was.ok() && now.steps.size() >= was.steps.size())) continue;
       }
       route.swap(trial);
-      k += best_arc.size() - 1;  // on to the walk after the arc
+      k += best_arc.size() - (best_to_out ? 2 : 1);  // on to the walk after the arc (or its end)
     }
     return before - route_steps(route);
   }
