@@ -516,10 +516,7 @@ class RoutePlanner {
     // Per segment (station k - 1 -> k): faced along it (0 no, 1 forward, -1 backward).
     std::vector<int> faced;
     const auto facing = [](const Station& a, const Station& b) {
-      const double along = std::atan2(b.y - a.y, b.x - a.x);
-      if (std::abs(angle_difference(a.out, b.in)) > 1e-6) return 0;
-      if (std::abs(angle_difference(along, a.out)) < 1e-3) return 1;
-      return std::abs(angle_difference(wrap_angle(along + pi), a.out)) < 1e-3 ? -1 : 0;
+      return facing_sense(Pose2{a.x, a.y, a.out}, Pose2{b.x, b.y, b.in});
     };
     // A faced walk longer than `split` gets stations along it, which may then bend it (a walk
     // round a corner as a polygon, not one square turn).
@@ -732,18 +729,15 @@ class RoutePlanner {
     if (!has_step_limits() || route.size() < 4) return 0;
     const double before = route_steps(route);
     const auto all_clear = [](Foot, const Pose2&) { return true; };
-    // A walk that faces along itself (sense +1) or straight away from it (-1); 0 otherwise.
-    const auto faced = [](const Pose2& a, const Pose2& b) {
-      const double d = std::hypot(b.x - a.x, b.y - a.y);
-      if (d < 1e-6 || std::abs(angle_difference(a.yaw, b.yaw)) > 1e-9) return 0;
-      const double off = std::abs(angle_difference(a.yaw, std::atan2(b.y - a.y, b.x - a.x)));
-      return off < 1e-3 ? 1 : pi - off < 1e-3 ? -1 : 0;
-    };
+    // The route's footsteps as it stands (with the footstep model), for the next corner's trial.
+    std::optional<FootstepResult> footsteps;
+    if (params_.footstep_model) footsteps = plan_footsteps(route, *params_.footstep_model, all_clear);
     std::vector<Pose2> arc, trial;
     for (std::size_t k = 1; k + 2 < route.size(); ++k) {
       const Pose2 &in = route[k - 1], &corner = route[k], &turned = route[k + 1], &out = route[k + 2];
-      const int sense = faced(in, corner);
-      if (sense == 0 || faced(turned, out) != sense || std::hypot(turned.x - corner.x, turned.y - corner.y) > 1e-9) continue;
+      const int sense = facing_sense(in, corner);
+      if (sense == 0 || facing_sense(turned, out) != sense || std::hypot(turned.x - corner.x, turned.y - corner.y) > 1e-9)
+        continue;
       const double turn = angle_difference(corner.yaw, turned.yaw);
       if (std::abs(turn) < 1e-6 || std::abs(turn) > 150.0 * pi / 180.0) continue;
       const Vector2 u1 = Vector2(corner.x - in.x, corner.y - in.y).normalized();
@@ -792,10 +786,10 @@ class RoutePlanner {
       trial.assign(route.begin(), route.begin() + static_cast<std::ptrdiff_t>(k));
       trial.insert(trial.end(), best_arc.begin(), best_arc.end());
       trial.insert(trial.end(), route.begin() + static_cast<std::ptrdiff_t>(k + (best_to_out ? 3 : 2)), route.end());
-      if (params_.footstep_model) {
-        const FootstepResult now = plan_footsteps(trial, *params_.footstep_model, all_clear);
-        const FootstepResult was = plan_footsteps(route, *params_.footstep_model, all_clear);
-        if (!now.ok() || (was.ok() && now.steps.size() >= was.steps.size())) continue;
+      if (footsteps) {
+        FootstepResult now = plan_footsteps(trial, *params_.footstep_model, all_clear);
+        if (!now.ok() || (footsteps->ok() && now.steps.size() >= footsteps->steps.size())) continue;
+        footsteps = std::move(now);
       }
       route.swap(trial);
       k += best_arc.size() - (best_to_out ? 2 : 1);  // on to the walk after the arc (or its end)
@@ -926,6 +920,14 @@ class RoutePlanner {
   }
 
  private:
+  // A walk a -> b that keeps its heading and faces along itself (1) or straight away from it
+  // (-1); 0 otherwise (it turns as it goes, sidesteps, or does not move). pull_tight's and
+  // round_corners' "faced".
+  static int facing_sense(const Pose2& a, const Pose2& b) {
+    if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6 || std::abs(angle_difference(a.yaw, b.yaw)) > 1e-6) return 0;
+    const double off = std::abs(angle_difference(a.yaw, std::atan2(b.y - a.y, b.x - a.x)));
+    return off < 1e-3 ? 1 : pi - off < 1e-3 ? -1 : 0;
+  }
   // The edge check (a is valid; b and every pose between pass), a turn on the spot where the
   // volume turns freely answered by one query (turns_freely) instead of one per 0.05 rad.
   bool motion_valid(const Pose2& a, const Pose2& b) {
