@@ -4,7 +4,7 @@
 // median footstep time. Every solved plan is re-checked by the independent validator; an invalid
 // one aborts the run (a wrong plan is a defect, not a data point).
 //   bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b,..]
-//                   [--strategies a,b,..] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D]
+//                   [--strategies a,b,..] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--max-detour R] [--elimination-draws D]
 //                   [--lazy-standing on|off] [--threads N,M,..]
 // Both search controls by default (enforced hill climbing, the planner's default, and the paper's
 // deferred GBFS). A failed run counts in the time median at the time limit, as the paper counts it.
@@ -114,6 +114,7 @@ struct Settings {
   std::vector<std::string> searches{"ehc", "gbfs"};
   double optimize = 0;
   int elimination_draws = humanoid::PlannerOptions{}.elimination_draws;
+  double max_detour = humanoid::GeometryParams{}.max_detour;
   bool lazy_standing = humanoid::GeometryParams{}.lazy_standing;
   std::vector<std::size_t> threads{1};
 };
@@ -156,6 +157,7 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         o.optimize = set.optimize;
         o.elimination_draws = set.elimination_draws;
         o.geometry.lazy_standing = set.lazy_standing;
+        o.geometry.max_detour = set.max_detour;
         o.threads = threads;
         const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(robot, sc, o);
         ++cell.trials;
@@ -257,7 +259,16 @@ int main(int argc, char** argv) {
     else if (a == "--searches" && has_value) set.searches = bench::split_list(argv[++i]);
     else if (a == "--robot" && has_value) robots = bench::split_list(argv[++i]);
     else if (a == "--optimize" && has_value) set.optimize = std::atof(argv[++i]);
-    else if (a == "--elimination-draws" && has_value) {
+    else if (a == "--max-detour" && has_value) {
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const double r = std::strtod(v.c_str(), &end);
+      if (end != v.c_str() + v.size() || !(r == 0 || (r >= 1 && r <= 10))) {
+        std::fprintf(stderr, "bench_scenarios: --max-detour expects 0 or a ratio in [1, 10], got \"%s\"\n", v.c_str());
+        return 2;
+      }
+      set.max_detour = r;
+    } else if (a == "--elimination-draws" && has_value) {
       const std::string v = argv[++i];
       char* end = nullptr;
       const long d = std::strtol(v.c_str(), &end, 10);
@@ -286,7 +297,7 @@ int main(int argc, char** argv) {
     else if (a == "--lazy-standing" && has_value && (std::strcmp(argv[i + 1], "on") == 0 || std::strcmp(argv[i + 1], "off") == 0))
       set.lazy_standing = std::strcmp(argv[++i], "on") == 0;
     else {
-      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--elimination-draws D] [--lazy-standing on|off] [--threads N,M,..]\n");
+      std::fprintf(stderr, "usage: bench_scenarios [--robot drchubo,jvrc1] [--trials N] [--time-limit S] [--scenarios a,b] [--strategies a,b] [--searches ehc,gbfs[/ff|/rb|/ff+rb]] [--optimize S] [--max-detour R] [--elimination-draws D] [--lazy-standing on|off] [--threads N,M,..]\n");
       return 2;
     }
   }

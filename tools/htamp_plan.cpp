@@ -1,5 +1,5 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max] [--seed N]
-//                          [--time-limit S] [--optimize S] [--elimination-draws D] [--lazy-standing on|off]
+//                          [--time-limit S] [--optimize S] [--max-detour R] [--elimination-draws D] [--lazy-standing on|off]
 //                          [--threads N]
 //                          [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
@@ -9,6 +9,8 @@
 // replaces the generated grasp seeds of Algorithm 2 with a file of them (htamp-seeds/1);
 // --save-seeds writes the seeds in use. --optimize S keeps searching for up to S seconds after the
 // first plan for plans that take less time to carry out, and prints each one it finds.
+// --max-detour R: each walk at most R times the disc's shortest path between its ends, where such
+//   a walk is found (GeometryParams::max_detour; 0, the default: the walk of fewest steps).
 // --elimination-draws D: how often action elimination draws a motion again (PlannerOptions, -1: off).
 // --lazy-standing on: a sampled manipulation whose straight standing path is blocked waits for
 // the search to apply it before its constrained RRT-connect runs (GeometryParams::lazy_standing,
@@ -50,6 +52,7 @@ struct Args {
   std::uint64_t seed = 1;
   double time_limit = 60;
   double optimize = 0;
+  double max_detour = htamp::humanoid::GeometryParams{}.max_detour;
   int elimination_draws = htamp::humanoid::PlannerOptions{}.elimination_draws;
   std::size_t threads = 1;
   bool lazy_standing = htamp::humanoid::GeometryParams{}.lazy_standing;
@@ -59,7 +62,7 @@ struct Args {
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr,
                "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
-               "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
+               "                  [--seed N] [--time-limit S] [--optimize S] [--max-detour R] [--elimination-draws D]\n"
                "                  [--lazy-standing on|off] [--threads N]\n"
                "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
@@ -112,6 +115,12 @@ Args parse(int argc, char** argv) {
       a.optimize = std::strtod(s.c_str(), &end);
       if (end != s.c_str() + s.size() || !std::isfinite(a.optimize) || a.optimize < 0 || a.optimize > 1e6)
         usage_error("--optimize must be a number of seconds in [0, 1e6], not \"" + s + "\"");
+    } else if (arg == "--max-detour") {
+      const std::string s = value();
+      char* end = nullptr;
+      a.max_detour = std::strtod(s.c_str(), &end);
+      if (end != s.c_str() + s.size() || !(a.max_detour == 0 || (a.max_detour >= 1 && a.max_detour <= 10)))
+        usage_error("--max-detour must be 0 (off) or a ratio in [1, 10], not \"" + s + "\"");
     } else if (arg == "--elimination-draws") {
       const std::string s = value();
       const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), a.elimination_draws);
@@ -140,7 +149,7 @@ Args parse(int argc, char** argv) {
       a.quiet = true;
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
-                  "                  [--seed N] [--time-limit S] [--optimize S] [--elimination-draws D]\n"
+                  "                  [--seed N] [--time-limit S] [--optimize S] [--max-detour R] [--elimination-draws D]\n"
                   "                  [--lazy-standing on|off] [--threads N]\n"
                   "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
@@ -226,6 +235,7 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   options.elimination_draws = args.elimination_draws;
   options.threads = args.threads;
   options.geometry.lazy_standing = args.lazy_standing;
+  options.geometry.max_detour = args.max_detour;
   options.hbf.search = args.search;
   options.hbf.heuristic = args.heuristic;
   options.hbf.alternate_heuristic = args.alternate;

@@ -341,3 +341,44 @@ TEST_CASE("blocks: --optimize returns a plan no slower to carry out than the fir
   for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
   CHECK(report.valid());
 }
+
+// GeometryParams::max_detour: seed 3's walk from table B to blue_2's stance by table A steps back
+// from B to turn and walks a long way round to face A (3.16 m where the disc's path is 2.66 m).
+// With max_detour every walk is within 1.14 of the disc's path between its ends, and the plan
+// still validates.
+TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
+  const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
+  const auto& robot = test::drchubo_robot();
+  const walking::WalkingVolume volume = walking::derive_walking_volume(robot);
+  const double r = 0.5 * std::min(volume.body.box.size.x(), volume.body.box.size.y());
+  std::vector<io::Rect2> floor;
+  for (const auto& o : sc.obstacles) floor.push_back(io::footprint(o));
+  for (const auto& t : sc.tables) floor.push_back(io::footprint(t));  // blocks has no fields
+  humanoid::DiscDistance disc(sc.room, floor, r);
+  const auto longest_detour = [&](const io::Plan& plan) {
+    double worst = 0;
+    for (const io::Action& a : plan.actions)
+      if (const std::vector<Pose2>* route = io::route_of(a); route && route->size() >= 2) {
+        const double d = disc.shortest(Vector2(route->front().x, route->front().y), Vector2(route->back().x, route->back().y));
+        if (std::isfinite(d) && d > 0.05) worst = std::max(worst, walking::planar_length(*route) / d);
+      }
+    return worst;
+  };
+  humanoid::PlannerOptions options;
+  options.seed = 3;
+  options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  const humanoid::PlanOutcome fewest = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
+  REQUIRE(fewest.solved());
+  CHECK(longest_detour(fewest.plan) > 1.15);  // the long way round, without max_detour
+  options.geometry.max_detour = 1.14;
+  const humanoid::PlanOutcome kept = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
+  INFO("reason: " << kept.plan.reason);
+  REQUIRE(kept.solved());
+  CHECK(longest_detour(kept.plan) <= 1.14 + 1e-9);
+  const humanoid::ValidationReport report = humanoid::validate_plan<backends::FclBackend>(robot, sc, kept.plan);
+  for (const auto& v : report.violations) UNSCOPED_INFO(v.describe());
+  CHECK(report.valid());
+  options.geometry.max_detour = 0.5;  // neither off nor a ratio
+  CHECK_THROWS_WITH(humanoid::plan_scenario<backends::FclBackend>(robot, sc, options),
+                    Catch::Contains("GeometryParams::max_detour must be 0 (off) or in [1, 10]"));
+}

@@ -596,7 +596,8 @@ class HumanoidGeometry {
   /// turning), each walked facing where it goes
   /// (RoutePlanner::walk_forward); the one with the fewest footstep increments (of those, the
   /// shortest) is returned, its
-  /// corners pulled in (RoutePlanner::pull_tight) and walked round (RoutePlanner::round_corners). A
+  /// corners pulled in (RoutePlanner::pull_tight) and walked round (RoutePlanner::round_corners),
+  /// and no longer than GeometryParams::max_detour times the disc's shortest path (keep_short). A
   /// search route came through the star roadmap's centre, or was planned with other fields on, so
   /// it may go round an obstacle the long way.
   std::vector<Pose2> reroute(std::vector<Pose2> route, bool holding, std::size_t grasp, const std::vector<bool>& fields_on,
@@ -604,6 +605,7 @@ class HumanoidGeometry {
     if (route.size() < 2) return route;
     in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) {
       planner.shorten(route, rng);
+      std::vector<std::vector<Pose2>> shortened{route};  // end-to-end walks before walk_forward, for keep_short
       planner.walk_forward(route);
       double best = planner.route_steps(route);
       // Turn to face the far end, walk straight to it, turn to its heading (unchecked: a yardstick).
@@ -619,6 +621,7 @@ class HumanoidGeometry {
         planner.shorten(alt, rng);
         if (!(s == a)) alt.insert(alt.begin(), a);
         if (!(e == b)) alt.push_back(b);
+        if (s == a && e == b) shortened.push_back(alt);
         planner.walk_forward(alt);
         // Fewest increments, and of those the shortest walk.
         const double c = planner.route_steps(alt);
@@ -633,6 +636,7 @@ class HumanoidGeometry {
       if (!(s == a) || !(e == b)) try_walk(s, e);
       best -= planner.pull_tight(route);     // the chosen walk's corners pulled in
       best -= planner.round_corners(route);  // and walked round, turning as it goes
+      if (keep_short(planner, route, shortened, fields_on, rng)) best = planner.route_steps(route);
       if (remember_walks_) {  // the fewest-step walk between these ends in this world so far
         auto [it, fresh] = best_walks_.try_emplace(WalkKey{a.x, a.y, a.yaw, b.x, b.y, b.yaw, holding, holding ? grasp : 0, fields_on}, route);
         if (!fresh && planner.route_steps(it->second) < best) route = it->second;
@@ -642,6 +646,61 @@ class HumanoidGeometry {
     });
     return route;
   }
+  /// A final plan's walk longer than GeometryParams::max_detour times the shortest path of the
+  /// disc inscribed in the walking volume between its ends (DiscDistance, a length no walk beats):
+  /// replaced by the walk of fewest footsteps (plan_footsteps, footprints not checked) within that
+  /// length, if one is found. The fewest-step walk goes the long way where it steps back from a
+  /// table to turn on the spot, or round a table's corner facing along rather than sidestepping
+  /// past it. Candidates: each end-to-end walk that reroute shortened (`shortened`: RRT-connect's
+  /// and the search's), and up to four fresh ones when none of those gives one short enough, each
+  /// walked forward with a weight of 2, 5, 10, 20, 50 and 100 steps per metre on its length
+  /// (RoutePlanner::walk_forward), its corners pulled in and walked round. Else, as a last resort,
+  /// a shortened walk as planned (sidestepping), when short enough. A route within the length, or
+  /// unmeasured (an end the disc does not fit, no disc path), is left as it is. Returns whether
+  /// `route` was replaced.
+  bool keep_short(walking::RoutePlanner<Backend>& planner, std::vector<Pose2>& route,
+                  std::vector<std::vector<Pose2>>& shortened, const std::vector<bool>& fields_on, Rng& rng) {
+    if (!(params_.max_detour > 0) || route.size() < 2) return false;
+    const Pose2 a = route.front(), b = route.back();
+    const double length = walking::planar_length(route);
+    const double straight = std::hypot(b.x - a.x, b.y - a.y);
+    if (length <= params_.max_detour * straight) return false;  // no disc path is shorter than the line
+    const double limit = params_.max_detour * disc_distance(fields_on).shortest(Vector2(a.x, a.y), Vector2(b.x, b.y));
+    if (!std::isfinite(limit) || length <= limit) return false;
+    // Footsteps as the footstep planner takes them (footprints not checked): a walk that turns
+    // while it sidesteps takes more than its centre increments say.
+    const auto all_clear = [](walking::Foot, const Pose2&) { return true; };
+    const auto cost = [&](const std::vector<Pose2>& w) {
+      const walking::FootstepResult f = walking::plan_footsteps(w, footsteps_, all_clear);
+      return f.ok() ? static_cast<double>(f.steps.size()) : 2 * planner.route_steps(w);
+    };
+    double fewest = std::numeric_limits<double>::infinity();
+    std::vector<Pose2> walked;
+    const auto walk = [&](const std::vector<Pose2>& path) {
+      for (const double per_metre : {2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
+        walked = path;
+        planner.walk_forward(walked, per_metre);
+        if (walking::planar_length(walked) > 1.3 * limit) continue;  // no pulling in brings it back
+        planner.pull_tight(walked);
+        planner.round_corners(walked);
+        if (walking::planar_length(walked) > limit) continue;
+        if (const double c = cost(walked); c < fewest && planner.check_route(walked)) fewest = c, route = walked;
+      }
+    };
+    for (const std::vector<Pose2>& path : shortened) walk(path);
+    for (int k = 0; k < 4 && !std::isfinite(fewest); ++k) {
+      std::vector<Pose2> path;
+      if (!planner.plan(a, b, StopCondition::after_iterations(params_.route_iterations), rng, path).solved()) continue;
+      planner.shorten(path, rng);
+      walk(path);
+      shortened.push_back(std::move(path));
+    }
+    if (std::isfinite(fewest)) return true;
+    for (const std::vector<Pose2>& path : shortened)
+      if (walking::planar_length(path) <= limit && cost(path) < fewest && planner.check_route(path)) fewest = cost(path), route = path;
+    return std::isfinite(fewest);
+  }
+
   /// reroute() keeps the walk of fewest steps it found between two poses in one world (fields,
   /// held object) and answers with it when a new one is no better (the anytime phase that plans
   /// the walks of one task plan again and again, PlannerOptions::optimize).
@@ -939,14 +998,27 @@ class HumanoidGeometry {
   const DiscReach& disc_reach(const std::vector<bool>& fields_on) {
     auto it = disc_reach_.find(fields_on);
     if (it != disc_reach_.end()) return it->second;
+    return disc_reach_.emplace(fields_on, DiscReach(sc_.room, floor_footprints(fields_on), disc_radius())).first->second;
+  }
+
+  // The disc's shortest paths in the world with `fields_on` (humanoid/disc_reach.hpp), per field state.
+  DiscDistance& disc_distance(const std::vector<bool>& fields_on) {
+    auto it = disc_distance_.find(fields_on);
+    if (it == disc_distance_.end())
+      it = disc_distance_.emplace(fields_on, DiscDistance(sc_.room, floor_footprints(fields_on), disc_radius())).first;
+    return it->second;
+  }
+  // What stands on the floor with `fields_on`: obstacles, tables, the fields that are on.
+  std::vector<io::Rect2> floor_footprints(const std::vector<bool>& fields_on) const {
     std::vector<io::Rect2> footprints;
     for (const auto& o : sc_.obstacles) footprints.push_back(io::footprint(o));
     for (const auto& t : sc_.tables) footprints.push_back(io::footprint(t));
     for (std::size_t m = 0; m < field_count(); ++m)
       if (fields_on[m]) footprints.push_back(io::footprint(sc_.force_fields[m]));
-    const double radius = 0.5 * std::min(volume_.body.box.size.x(), volume_.body.box.size.y());
-    return disc_reach_.emplace(fields_on, DiscReach(sc_.room, footprints, radius)).first->second;
+    return footprints;
   }
+  // The disc the walking box covers at any heading (humanoid/disc_reach.hpp).
+  double disc_radius() const { return 0.5 * std::min(volume_.body.box.size.x(), volume_.body.box.size.y()); }
 
   // Runs f(planner) with the fields world as one state has it (`fields_on`) and the route planner of
   // that world for the walk (the held object's volume when holding); then every field is on again
@@ -1020,6 +1092,7 @@ class HumanoidGeometry {
   SamplerCounters counters_;
   std::vector<std::vector<int>> edges_;
   std::map<std::vector<bool>, DiscReach> disc_reach_;  // per field state
+  std::map<std::vector<bool>, DiscDistance> disc_distance_;  // per field state
   std::set<std::array<std::size_t, 3>> no_way_around_;  // (from, to, grasp): the fields cannot be avoided
   bool fields_set_by_state_ = false;
   using WalkKey = std::tuple<double, double, double, double, double, double, bool, std::size_t, std::vector<bool>>;

@@ -84,6 +84,15 @@ struct GeometryParams {
   /// tried stepped straight back or sideways, at most this far (m), to where it can
   /// (HumanoidGeometry::reroute, RoutePlanner::turning_room).
   double turning_room_reach = 1.0;
+  /// The final plan's walks: each at most this many times the shortest path of the disc inscribed
+  /// in the walking volume between its ends, where a walk that short is found (HumanoidGeometry::
+  /// keep_short); 0: off, the walk of fewest steps as it is. Walking forward takes fewer steps but
+  /// may go the long way: stepping back from a table to turn, or round a table's corner rather
+  /// than sidestepping past it. 1.14 stays within 1.15 of the benchmarks' disc path (benchmarks/
+  /// support/plan_quality.hpp, whose polygons take the rounded corners a little tighter). Off by
+  /// default: over seeds 1-20 of the three scenarios it costs 0-3 % more footsteps (DRC-HUBO) and
+  /// up to 14 % (JVRC-1), docs/walking.md.
+  double max_detour = 0;
   /// A pick's approach and a place's depart may bring the hand links into contact with the object
   /// only while the palm is within this of the grasp (m): the validator's contact reach less 1 cm.
   double contact_reach = 0.09;

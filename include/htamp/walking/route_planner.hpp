@@ -379,12 +379,15 @@ class RoutePlanner {
   /// own heading (15, 30, 45 cm), whichever the check allows and costs fewer steps (turn_points);
   /// consecutive turns on one spot become one, and a waypoint that a valid motion of no more steps
   /// skips goes. So the robot sidesteps only where a passage is narrower than it is wide or where
-  /// the segment is a step or two. Returns the steps saved; 0 and `route` as it
+  /// the segment is a step or two. With a `length_weight` (steps per metre), each choice costs
+  /// its steps plus that weight times its length, so that a shorter walk is taken where it costs
+  /// few more steps (HumanoidGeometry::keep_short). Returns the steps saved; 0 and `route` as it
   /// was without step limits (RouteParams) or when the route does not pass the check.
-  double walk_forward(std::vector<Pose2>& route) {
+  double walk_forward(std::vector<Pose2>& route, double length_weight = 0) {
     Impl& m = *impl_;
     const RouteParams& p = params_;
     if (!has_step_limits() || route.size() < 2 || !check_route(route)) return 0;
+    length_weight_ = length_weight;
     m.steps_back.clear();
     // A long segment that turns as it goes is walked partly sideways, and where the volume cannot
     // turn near its ends (a doorway, a table) no facing walk replaces it whole: it is cut into
@@ -410,7 +413,7 @@ class RoutePlanner {
     // waypoint j either as planned (j = i + 1) or facing along the straight line i -> j, for j up
     // to i + max_skip (a run of short sidesteps along a table becomes one walk).
     constexpr std::size_t max_skip = 6;
-    const double before = route_steps(route);
+    const double before = route_steps(route) + length_weight * planar_length(route);
     const std::size_t n = points.size();
     std::vector<double> cost(n, std::numeric_limits<double>::infinity());
     std::vector<std::size_t> from(n, 0);
@@ -418,7 +421,8 @@ class RoutePlanner {
     std::vector<char> facing(n, 0);
     cost[0] = 0;
     for (std::size_t j = 1; j < n; ++j) {
-      const double planned = steps(points[j - 1], points[j]);
+      const double planned = steps(points[j - 1], points[j]) +
+                             length_weight * std::hypot(points[j].x - points[j - 1].x, points[j].y - points[j - 1].y);
       cost[j] = cost[j - 1] + planned;
       from[j] = j - 1;
       for (std::size_t i = j - 1; i + max_skip >= j; --i) {
@@ -470,11 +474,13 @@ class RoutePlanner {
         ++k;
       }
     }
-    double after = 0;
+    double after = length_weight * planar_length(out);
     for (std::size_t k = 1; k < out.size(); ++k) after += steps(out[k - 1], out[k]);
+    const double steps_before = route_steps(route);
     if (after < before && check_route(out)) route.assign(out.begin(), out.end());
     choose_headings(route);
-    return before - route_steps(route);
+    length_weight_ = 0;
+    return steps_before - route_steps(route);
   }
 
   /// Pulls a walked route's corners in. Each waypoint between two walks that face along
@@ -955,10 +961,11 @@ class RoutePlanner {
         const double dir = std::atan2(e->y - s->y, e->x - s->x);
         for (const double heading : {dir, wrap_angle(dir + pi)}) {
           const Pose2 turned{s->x, s->y, heading}, walked{e->x, e->y, heading};
-          const double c = steps(a, *s) + steps(*s, turned) + steps(turned, walked) + steps(walked, *e) + steps(*e, b);
+          double c = steps(a, *s) + steps(*s, turned) + steps(turned, walked) + steps(walked, *e) + steps(*e, b);
           // Fewest steps, and of those the shortest walk.
           const double length = std::hypot(s->x - a.x, s->y - a.y) + std::hypot(e->x - s->x, e->y - s->y) +
                                 std::hypot(b.x - e->x, b.y - e->y);
+          c += length_weight_ * length;
           if (!(c < bound) || c > best || (c == best && !(length < best_length - 1e-9))) continue;
           if (check_line && !(motion_valid(a, *s) && motion_valid(*e, b))) continue;
           if (!motion_valid(*s, turned) || !motion_valid(turned, walked) ||
@@ -1079,6 +1086,7 @@ class RoutePlanner {
 
   RouteParams params_;
   std::unique_ptr<Impl> impl_;  // stable addresses: the validator points at the scene
+  double length_weight_ = 0;     // walk_forward's steps per metre of walk (facing_walk reads it)
 };
 
 }  // namespace htamp::walking
