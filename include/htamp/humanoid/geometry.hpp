@@ -604,6 +604,11 @@ class HumanoidGeometry {
                              Rng& rng, int tries = 2, bool until_near_straight = true) {
     if (route.size() < 2) return route;
     in_world_of_state(fields_on, holding, grasp, [&](walking::RoutePlanner<Backend>& planner) {
+      planner.remember_motions(true);  // this world and volume only: forgotten on the way out
+      struct Forget {
+        walking::RoutePlanner<Backend>& p;
+        ~Forget() { p.remember_motions(false); }
+      } forget{planner};
       planner.shorten(route, rng);
       std::vector<std::vector<Pose2>> shortened{route};  // end-to-end walks before walk_forward, for keep_short
       planner.walk_forward(route);
@@ -677,7 +682,7 @@ class HumanoidGeometry {
     double fewest = std::numeric_limits<double>::infinity();
     std::vector<Pose2> walked;
     const auto walk = [&](const std::vector<Pose2>& path) {
-      for (const double per_metre : {2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
+      for (const double per_metre : {4.0, 20.0, 100.0}) {
         walked = path;
         planner.walk_forward(walked, per_metre);
         if (walking::planar_length(walked) > 1.3 * limit) continue;  // no pulling in brings it back
@@ -685,6 +690,7 @@ class HumanoidGeometry {
         planner.round_corners(walked);
         if (walking::planar_length(walked) > limit) continue;
         if (const double c = cost(walked); c < fewest && planner.check_route(walked)) fewest = c, route = walked;
+        return;  // a heavier weight only walks it shorter, in more steps
       }
     };
     for (const std::vector<Pose2>& path : shortened) walk(path);

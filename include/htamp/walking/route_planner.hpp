@@ -13,12 +13,15 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <span>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -298,6 +301,15 @@ class RoutePlanner {
 
   const plan::SE2Space& space() const { return impl_->space; }
   const RouteParams& params() const { return params_; }
+  /// While on, the edge checks of walk_forward, pull_tight, round_corners and turning_room are
+  /// kept and answered again without a collision query: the walks of one end-to-end route in one
+  /// world ask for many of the same motions (HumanoidGeometry::reroute, which walks one path
+  /// forward again with several weights on length). Off forgets them; turn it off before the
+  /// world or the volume changes.
+  void remember_motions(bool on) {
+    remember_motions_ = on;
+    if (!on) motions_.clear();
+  }
   double resolution() const { return params_.resolution; }
   /// How much the checked volume is grown on each horizontal side [m].
   double edge_margin() const { return impl_->scene.delta; }
@@ -937,9 +949,26 @@ class RoutePlanner {
   // The edge check (a is valid; b and every pose between pass), a turn on the spot where the
   // volume turns freely answered by one query (turns_freely) instead of one per 0.05 rad.
   bool motion_valid(const Pose2& a, const Pose2& b) {
+    if (!remember_motions_) return checked_motion(a, b);
+    const Motion key{a.x, a.y, a.yaw, b.x, b.y, b.yaw};
+    if (const auto it = motions_.find(key); it != motions_.end()) return it->second;
+    const bool ok = checked_motion(a, b);
+    motions_.emplace(key, ok);
+    return ok;
+  }
+  bool checked_motion(const Pose2& a, const Pose2& b) {
     if (a.x == b.x && a.y == b.y && turns_freely(a)) return true;
     return impl_->validator.check_motion(a, b);
   }
+  // remember_motions' keys: the two poses, bit for bit.
+  using Motion = std::array<double, 6>;
+  struct MotionHash {
+    std::size_t operator()(const Motion& m) const {
+      std::uint64_t h = 1469598103934665603ull;
+      for (const double v : m) h = (h ^ std::bit_cast<std::uint64_t>(v)) * 1099511628211ull;
+      return static_cast<std::size_t>(h);
+    }
+  };
   bool has_step_limits() const {
     const RouteParams& p = params_;
     return p.forward_step > 0 && p.backward_step > 0 && p.lateral_step > 0 && p.turn_step > 0;
@@ -1087,6 +1116,8 @@ class RoutePlanner {
   RouteParams params_;
   std::unique_ptr<Impl> impl_;  // stable addresses: the validator points at the scene
   double length_weight_ = 0;     // walk_forward's steps per metre of walk (facing_walk reads it)
+  bool remember_motions_ = false;
+  std::unordered_map<Motion, bool, MotionHash> motions_;
 };
 
 }  // namespace htamp::walking
