@@ -657,9 +657,11 @@ class HumanoidGeometry {
   /// length, if one is found. The fewest-step walk goes the long way where it steps back from a
   /// table to turn on the spot, or round a table's corner facing along rather than sidestepping
   /// past it. Candidates: each end-to-end walk that reroute shortened (`shortened`: RRT-connect's
-  /// and the search's), and up to four fresh ones when none of those gives one short enough, each
-  /// walked forward with a weight of 2, 5, 10, 20, 50 and 100 steps per metre on its length
-  /// (RoutePlanner::walk_forward), its corners pulled in and walked round. Else, as a last resort,
+  /// and the search's) and two fresh RRT-connect walks, up to twelve while none gives one short
+  /// enough (a walk past a doorway or a pedestal is short enough only where it sidesteps on the
+  /// right line); each walked forward with a weight of 4, then 20, then 100 steps per metre on its
+  /// length (RoutePlanner::walk_forward), its corners pulled in and walked round, until it is
+  /// short enough. Else, as a last resort,
   /// a shortened walk as planned (sidestepping), when short enough. A route within the length, or
   /// unmeasured (an end the disc does not fit, no disc path), is left as it is. Returns whether
   /// `route` was replaced.
@@ -694,7 +696,7 @@ class HumanoidGeometry {
       }
     };
     for (const std::vector<Pose2>& path : shortened) walk(path);
-    for (int k = 0; k < 4 && !std::isfinite(fewest); ++k) {
+    for (int k = 0; k < 12 && (k < 2 || !std::isfinite(fewest)); ++k) {
       std::vector<Pose2> path;
       if (!planner.plan(a, b, StopCondition::after_iterations(params_.route_iterations), rng, path).solved()) continue;
       planner.shorten(path, rng);
