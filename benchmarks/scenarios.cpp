@@ -19,7 +19,8 @@
 // --threads 1,2 runs every cell with each thread count (PlannerOptions::threads; keys of a count
 // other than 1 end in _t<N>) and compares each seed's plan with the first count's, but for the
 // wall-clock fields (..._same_plan: the % of solved seeds whose plans are equal; any difference is
-// reported on stderr).
+// reported on stderr). --max-detour R plans with GeometryParams::max_detour (each walk within R
+// times the disc's shortest path where one is found); its keys end in _detour<100 R>.
 
 #include <cmath>
 #include <cstdio>
@@ -211,7 +212,9 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
         if (ch == '/' || ch == '+') ch = '_';
       const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy +
                               (search == "ehc" ? "" : "_" + search_key) +
-                              (threads == 1 ? "" : "_t" + std::to_string(threads));
+                              (threads == 1 ? "" : "_t" + std::to_string(threads)) +
+                              // --max-detour 1.14: "_detour114", so that its figures keep names of their own
+                              (set.max_detour > 0 ? "_detour" + std::to_string(std::lround(100 * set.max_detour)) : "");
       bench::figure((key + "_success").c_str(), 100.0 * cell.solved / cell.trials);
       bench::figure((key + "_median_s").c_str(), bench::median(cell.seconds));
       bench::figure((key + "_mad_s").c_str(), bench::mad(cell.seconds));
