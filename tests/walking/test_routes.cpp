@@ -420,6 +420,42 @@ TEMPLATE_TEST_CASE("a walk between two tables facing each other turns where it c
   }
 }
 
+// walk_forward's length weight (HumanoidGeometry::keep_short, GeometryParams::max_detour): the
+// fewest-step walk from a stance at a table steps back to turn and walks out facing along; with a
+// weight per metre on length the walk is shorter and takes more steps, still clear. The edge checks
+// kept by remember_motions change nothing.
+TEMPLATE_TEST_CASE("walk_forward with a weight on length walks shorter in more steps", "[walking][route]",
+                   backends::PrimitiveBackend, backends::FclBackend) {
+  TestType b;
+  b.add_object("table_a", col::Box{Vector3(0.6, 1.2, 0.8)}, at(4.8, 2.5, 0.4));
+  const WalkingVolume v = slab_volume(0.5, 0.9);
+  RoutePlanner<TestType> planner(b, v, room, drchubo_step_limits());
+  const Pose2 from{4.2, 2.5, 0.0}, to{3.6, 1.6, 0.0};  // facing the table, then 1 m to one side of it
+  const std::vector<Pose2> planned{from, to};
+  REQUIRE(planner.check_route(planned));
+  std::vector<Pose2> fewest = planned, weighted = planned;
+  planner.walk_forward(fewest);
+  planner.walk_forward(weighted, 100.0);
+  require_route_clear(b, v, room, fewest);
+  require_route_clear(b, v, room, weighted);
+  CAPTURE(planar_length(planned), planar_length(fewest), planar_length(weighted), planner.route_steps(planned),
+          planner.route_steps(fewest), planner.route_steps(weighted));
+  CHECK(planar_length(weighted) < planar_length(fewest) - 0.1);
+  CHECK(planner.route_steps(weighted) > planner.route_steps(fewest));
+  CHECK(planner.route_steps(weighted) < planner.route_steps(planned));  // still walked better than as planned
+  CHECK(weighted.front() == from);
+  CHECK(weighted.back() == to);
+  planner.remember_motions(true);
+  for (const double weight : {0.0, 100.0}) {
+    std::vector<Pose2> again = planned;
+    planner.walk_forward(again, weight);
+    CHECK(again == (weight == 0 ? fewest : weighted));
+    planner.walk_forward(again = planned, weight);  // answered from the kept checks
+    CHECK(again == (weight == 0 ? fewest : weighted));
+  }
+  planner.remember_motions(false);
+}
+
 // From a table, out through a doorway, to a post (the swap scenario's walk from table B to its
 // switch, seed 20, as the search planned it): the volume can turn neither in the doorway nor by the
 // post, and the long segment between them turns as it goes, walked largely sideways. Cut into
