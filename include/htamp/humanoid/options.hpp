@@ -90,9 +90,8 @@ struct GeometryParams {
   /// may go the long way: stepping back from a table to turn, or round a table's corner rather
   /// than sidestepping past it. 1.14 stays within 1.15 of the benchmarks' disc path (benchmarks/
   /// support/plan_quality.hpp, whose polygons take the rounded corners a little tighter). Off by
-  /// default: over seeds 1-20 of the three scenarios it costs 0-1.6 % more footsteps at the median
-  /// (DRC-HUBO) and up to 9 % (JVRC-1), one JVRC-1 plan over 1.25 times the benchmarks' footstep
-  /// bound (README, What it does).
+  /// default: the walks it shortens take more footsteps, and a plan's time is in its footsteps
+  /// (the README, What it does, measures both on the bundled robots).
   double max_detour = 0;
   /// A pick's approach and a place's depart may bring the hand links into contact with the object
   /// only while the palm is within this of the grasp (m): the validator's contact reach less 1 cm.
