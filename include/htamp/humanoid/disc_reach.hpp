@@ -96,12 +96,12 @@ class DiscReach {
 /// The length of the shortest path of a disc's centre between two points among footprints grown
 /// by its radius, inside the room shrunk by it. Each grown footprint (a rectangle with rounded
 /// corners) is taken as the 16-gon that circumscribes it: its sides at the rectangle's sides, its
-/// corners cut by tangents, a superset 0.5 % of the radius wider at the corners, so the answer
-/// is at least the true one by about 5 mm per corner passed (and a path that grazes a corner
-/// by less than 1 cm, as a wall's end, is let through). Shortest paths among convex obstacles run
-/// from corner to corner: Dijkstra over the polygons' corners, their mutual visibility tested
-/// when first needed and kept for the next query. Infinity where no path exists, an end inside
-/// a grown footprint included.
+/// corners cut by tangents, a superset 2 % of the radius wider at the corners, so the answer is
+/// never below the true one (but that a path grazing a polygon by less than 1 cm, as at a wall's
+/// end, is let through) and above it by about 5 mm per corner passed. Shortest paths among convex
+/// obstacles run from corner to corner: A* (the straight line to the goal as its estimate) over
+/// the polygons' corners, their mutual visibility tested when first needed and kept for the next
+/// query. Infinity where no path exists, an end inside a grown footprint included.
 class DiscDistance {
  public:
   DiscDistance(const io::Room& room, const std::vector<io::Rect2>& footprints, double radius) {

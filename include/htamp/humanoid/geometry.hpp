@@ -661,10 +661,11 @@ class HumanoidGeometry {
   /// enough (a walk past a doorway or a pedestal is short enough only where it sidesteps on the
   /// right line); each walked forward with a weight of 4, then 20, then 100 steps per metre on its
   /// length (RoutePlanner::walk_forward), its corners pulled in and walked round, until it is
-  /// short enough. Else, as a last resort,
-  /// a shortened walk as planned (sidestepping), when short enough. A route within the length, or
-  /// unmeasured (an end the disc does not fit, no disc path), is left as it is. Returns whether
-  /// `route` was replaced.
+  /// short enough. Else, as a last resort, a shortened walk as planned (sidestepping), when short
+  /// enough. A route within the length, or unmeasured (an end the disc does not fit, no disc
+  /// path), is left as it is. The disc is the walking box's, not the held object's: inside every
+  /// volume the walk may have, so still a length no walk beats. Returns whether `route` was
+  /// replaced.
   bool keep_short(walking::RoutePlanner<Backend>& planner, std::vector<Pose2>& route,
                   std::vector<std::vector<Pose2>>& shortened, const std::vector<bool>& fields_on, Rng& rng) {
     if (!(params_.max_detour > 0) || route.size() < 2) return false;
