@@ -399,7 +399,6 @@ class RoutePlanner {
     Impl& m = *impl_;
     const RouteParams& p = params_;
     if (!has_step_limits() || route.size() < 2 || !check_route(route)) return 0;
-    length_weight_ = length_weight;
     m.steps_back.clear();
     // A long segment that turns as it goes is walked partly sideways, and where the volume cannot
     // turn near its ends (a doorway, a table) no facing walk replaces it whole: it is cut into
@@ -439,7 +438,7 @@ class RoutePlanner {
       from[j] = j - 1;
       for (std::size_t i = j - 1; i + max_skip >= j; --i) {
         std::array<Pose2, 4> w{};
-        const double c = facing_walk(points[i], points[j], j > i + 1, cost[j] - cost[i], w);
+        const double c = facing_walk(points[i], points[j], j > i + 1, cost[j] - cost[i], length_weight, w);
         if (cost[i] + c < cost[j]) {
           cost[j] = cost[i] + c;
           from[j] = i;
@@ -491,7 +490,6 @@ class RoutePlanner {
     const double steps_before = route_steps(route);
     if (after < before && check_route(out)) route.assign(out.begin(), out.end());
     choose_headings(route);
-    length_weight_ = 0;
     return steps_before - route_steps(route);
   }
 
@@ -975,10 +973,12 @@ class RoutePlanner {
   }
   /// The cheapest walk from a to b facing along the straight line between them (or straight away
   /// from it): turn where the volume can near a, walk, turn back near b (turn_points); fewer steps
-  /// than `bound` or infinity. `check_line`: the straight line a -> b is not a planned segment, so
-  /// its pieces before the first turn and after the last are checked too. `via` gets the four
-  /// poses between a and b.
-  double facing_walk(const Pose2& a, const Pose2& b, bool check_line, double bound, std::array<Pose2, 4>& via) {
+  /// than `bound` or infinity; with `length_weight`, steps plus that many per metre of the walk
+  /// (walk_forward's). `check_line`: the straight line a -> b is not a planned segment, so its
+  /// pieces before the first turn and after the last are checked too. `via` gets the four poses
+  /// between a and b.
+  double facing_walk(const Pose2& a, const Pose2& b, bool check_line, double bound, double length_weight,
+                     std::array<Pose2, 4>& via) {
     Impl& m = *impl_;
     double best = std::numeric_limits<double>::infinity(), best_length = best;
     if (std::hypot(b.x - a.x, b.y - a.y) < 1e-6) return best;
@@ -994,7 +994,7 @@ class RoutePlanner {
           // Fewest steps, and of those the shortest walk.
           const double length = std::hypot(s->x - a.x, s->y - a.y) + std::hypot(e->x - s->x, e->y - s->y) +
                                 std::hypot(b.x - e->x, b.y - e->y);
-          c += length_weight_ * length;
+          c += length_weight * length;
           if (!(c < bound) || c > best || (c == best && !(length < best_length - 1e-9))) continue;
           if (check_line && !(motion_valid(a, *s) && motion_valid(*e, b))) continue;
           if (!motion_valid(*s, turned) || !motion_valid(turned, walked) ||
@@ -1115,7 +1115,6 @@ class RoutePlanner {
 
   RouteParams params_;
   std::unique_ptr<Impl> impl_;  // stable addresses: the validator points at the scene
-  double length_weight_ = 0;     // walk_forward's steps per metre of walk (facing_walk reads it)
   bool remember_motions_ = false;
   std::unordered_map<Motion, bool, MotionHash> motions_;
 };
