@@ -342,20 +342,21 @@ TEST_CASE("blocks: --optimize returns a plan no slower to carry out than the fir
   CHECK(report.valid());
 }
 
-// GeometryParams::max_detour: seed 3's walk from table B to blue_2's stance by table A steps back
-// from B to turn and walks a long way round to face A (3.16 m where the disc's path is 2.66 m).
-// With max_detour every walk is within 1.14 of the disc's path between its ends, and the plan
-// still validates.
-TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
+// GeometryParams::max_detour: off (0), seed 14's walk carrying blue_2 from table A to table B
+// goes the long way round facing forward (4.82 m where the disc's path is 4.07 m). By default
+// (1.14) every walk is within 1.14 of the disc's path between its ends, and the plan still
+// validates.
+TEST_CASE("blocks: by default (max_detour 1.14) no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   const auto& robot = test::drchubo_robot();
-  const walking::WalkingVolume volume = walking::derive_walking_volume(robot);
-  const double r = 0.5 * std::min(volume.body.box.size.x(), volume.body.box.size.y());
   std::vector<io::Rect2> floor;
   for (const auto& o : sc.obstacles) floor.push_back(io::footprint(o));
   for (const auto& t : sc.tables) floor.push_back(io::footprint(t));  // blocks has no fields
-  humanoid::DiscDistance disc(sc.room, floor, r);
+  // The disc inscribed in the plan file's walking box (the volume's box, centred on the base).
   const auto longest_detour = [&](const io::Plan& plan) {
+    REQUIRE(plan.walking_geometry.box.has_value());
+    const double r = 0.5 * std::min((*plan.walking_geometry.box)[0], (*plan.walking_geometry.box)[1]);
+    humanoid::DiscDistance disc(sc.room, floor, r);
     double worst = 0;
     for (const io::Action& a : plan.actions)
       if (const std::vector<Pose2>* route = io::route_of(a); route && route->size() >= 2) {
@@ -365,12 +366,14 @@ TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's 
     return worst;
   };
   humanoid::PlannerOptions options;
-  options.seed = 3;
+  options.seed = 14;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
+  REQUIRE(options.geometry.max_detour == 1.14);
+  options.geometry.max_detour = 0;
   const humanoid::PlanOutcome fewest = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
   REQUIRE(fewest.solved());
   CHECK(longest_detour(fewest.plan) > 1.15);  // the long way round, without max_detour
-  options.geometry.max_detour = 1.14;
+  options.geometry.max_detour = humanoid::GeometryParams{}.max_detour;  // the default
   const humanoid::PlanOutcome kept = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
   INFO("reason: " << kept.plan.reason);
   REQUIRE(kept.solved());

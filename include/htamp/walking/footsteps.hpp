@@ -83,7 +83,8 @@ inline Pose2 foot_pose(const FootstepParams& p, Foot foot, const Pose2& base) {
 /// each within the step limits in the frame of the centre it starts from: forward (or backward)
 /// and sideways advance, and turn. A segment that translates while it turns is walked partly
 /// sideways, so its count is sized for the worst heading along it, not only a's; 0 between equal
-/// poses. The footstep planner takes these increments, and the route planner costs walks by them.
+/// poses. The route planner costs walks by these; the footstep planner takes each increment as long as
+/// the limits allow, past waypoints (plan_footsteps).
 inline int centre_increments(const Pose2& a, const Pose2& b, double forward, double backward, double lateral,
                              double turn);
 /// centre_increments before it is rounded up to whole steps: how many of the largest increments
@@ -186,13 +187,15 @@ inline Pose2 along(const Pose2& a, const Pose2& b, double t) {
 /// squared up). `footprint_clear(foot, sole_pose)` says whether a sole rectangle at that pose is
 /// inside the room and clear of obstacles and enabled force fields.
 ///
-/// The stance centre advances along each segment in equal increments within the step limits
-/// (centre_increments); at each increment the trailing foot swings to its side of the new centre;
-/// at the end the trailing foot squares up beside the other. The feet stand half the stance width
-/// beside the centre, so where the heading turns a foot's step differs a little from its centre's
-/// (on a turn the soles may meet): a segment whose steps break a limit is walked again in twice,
-/// three, four times as many increments before the route is declared infeasible; the other
-/// segments keep theirs.
+/// The stance centre stays on the route and each step takes it as far along the route as one
+/// increment within the step limits reaches (centre_increments_real of the chord at most 1), past
+/// waypoints where the limits allow: a route rounded in many short chords, or one that turns on
+/// the spot after a walk, is not rounded up to whole steps segment by segment (JVRC-1 blocks seed
+/// 5: 381 footsteps that way, 361 this way). At each centre the trailing foot swings to its side
+/// of it; at the end it squares up beside the other. The feet stand half the stance width beside
+/// the centre, so where the heading turns a foot's step differs a little from its centre's (on a
+/// turn the soles may meet): a step that breaks a limit is taken a half, a third or a quarter as
+/// far before the route is declared infeasible.
 template <class FootprintClear>
 FootstepResult plan_footsteps(const std::vector<Pose2>& route, const FootstepParams& p,
                               FootprintClear&& footprint_clear) {
@@ -202,11 +205,41 @@ FootstepResult plan_footsteps(const std::vector<Pose2>& route, const FootstepPar
     return out;
   }
   if (route.size() < 2) return out;
+  // A place on the route: s in [0, n - 1], segment floor(s) at fraction s - floor(s).
+  const double end = static_cast<double>(route.size() - 1);
+  const auto at = [&](double s) {
+    if (s >= end) return route.back();
+    const std::size_t i = static_cast<std::size_t>(s);
+    return detail_footsteps::along(route[i], route[i + 1], s - static_cast<double>(i));
+  };
+  const auto increments = [&](const Pose2& from, const Pose2& to) {
+    return centre_increments_real(from, to, p.max_forward, p.max_backward, p.max_lateral, p.max_turn);
+  };
+  // 1e-6 of an increment over the limits is let pass (the validation bounds are looser), so that
+  // a walk of whole increments is not left a round-off short of its end.
+  const auto within = [&](const Pose2& from, const Pose2& to) { return increments(from, to) <= 1 + 1e-6; };
+  // The furthest place one increment from `s` reaches: past every waypoint in reach, then along
+  // the first segment whose end is not: exactly on the segment `s` is on where it only walks or
+  // only turns (its increments grow linearly along it), else bisected to 2^-30 of it.
+  const auto reach = [&](double s) {
+    const Pose2 from = at(s);
+    const std::size_t on = static_cast<std::size_t>(s);
+    std::size_t i = on;
+    while (i + 1 < route.size() && within(from, route[i + 1])) ++i;
+    if (i + 1 >= route.size()) return end;
+    const Pose2 &a = route[i], &b = route[i + 1];
+    const double t = s - static_cast<double>(on);
+    if (i == on && (std::abs(angle_difference(a.yaw, b.yaw)) < 1e-12 || std::hypot(b.x - a.x, b.y - a.y) < 1e-12))
+      return std::min(s + 1 / increments(a, b), static_cast<double>(i + 1));
+    double lo = i == on ? t : 0.0, hi = 1;
+    for (int k = 0; k < 30; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (within(from, detail_footsteps::along(route[i], route[i + 1], mid)) ? lo : hi) = mid;
+    }
+    return static_cast<double>(i) + lo;
+  };
   // Lead with the foot on the side the first move goes toward (a sidestep left starts left).
-  std::size_t first = 1;
-  while (first + 1 < route.size() && centre_increments(route[first - 1], route[first], p) == 0) ++first;
-  const int n0 = std::max(1, centre_increments(route[first - 1], route[first], p));
-  const Pose2 lead = route.front().inverse() * detail_footsteps::along(route[first - 1], route[first], 1.0 / n0);
+  const Pose2 lead = route.front().inverse() * at(reach(0));
   Foot swing = (lead.y > 1e-6 || (std::abs(lead.y) <= 1e-6 && lead.yaw >= 0)) ? Foot::left : Foot::right;
   const Foot stance = swing == Foot::left ? Foot::right : Foot::left;
   Footstep previous{stance, foot_pose(p, stance, route.front())};
@@ -227,27 +260,26 @@ FootstepResult plan_footsteps(const std::vector<Pose2>& route, const FootstepPar
     previous = step;
     return true;
   };
-  for (std::size_t i = 1; i < route.size(); ++i) {
-    const Pose2 a = route[i - 1], b = route[i];
-    const int base = centre_increments(a, b, p);
-    if (base == 0) continue;
-    const std::size_t size0 = out.steps.size();
-    const Footstep previous0 = previous;
-    const Foot swing0 = swing;
+  // Equal poses all the way: nothing to walk but squaring up.
+  double s = 0;
+  while (s < end) {
+    const double next = reach(s);
+    if (!(next > s)) {  // the limits reach nowhere (cannot happen with positive limits)
+      out.failure = "footstep " + std::to_string(out.steps.size()) + ": no progress along the route";
+      return out;
+    }
+    if (next >= end && increments(at(s), route.back()) < 1e-12)
+      break;  // only equal poses remain
     bool ok = false;
-    for (int density = 1; density <= 4 && !ok && !footprint; ++density) {
-      out.steps.resize(size0);
-      previous = previous0;
-      swing = swing0;
-      const int k = density * base;
-      ok = true;
-      for (int j = 1; j <= k && ok; ++j) {
-        ok = place(swing, detail_footsteps::along(a, b, static_cast<double>(j) / k));
-        swing = swing == Foot::left ? Foot::right : Foot::left;
-      }
+    double taken = next;
+    for (int shorter = 1; shorter <= 4 && !ok && !footprint; ++shorter) {
+      taken = shorter == 1 ? next : s + (next - s) / shorter;
+      ok = place(swing, at(taken));
     }
     if (!ok) return out;
     out.failure.clear();
+    s = taken;
+    swing = swing == Foot::left ? Foot::right : Foot::left;
   }
   place(swing, route.back());  // square up
   return out;
