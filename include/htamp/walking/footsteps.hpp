@@ -190,8 +190,8 @@ inline Pose2 along(const Pose2& a, const Pose2& b, double t) {
 /// The stance centre stays on the route and each step takes it as far along the route as one
 /// increment within the step limits reaches (centre_increments_real of the chord at most 1), past
 /// waypoints where the limits allow: a route rounded in many short chords, or one that turns on
-/// the spot after a walk, is not rounded up to whole steps segment by segment (JVRC-1 blocks seed
-/// 5: 381 footsteps that way, 361 this way). At each centre the trailing foot swings to its side
+/// the spot after a walk, is not rounded up to whole steps segment by segment (the scenarios' median
+/// footsteps 8 to 12 % fewer, docs/walking.md). At each centre the trailing foot swings to its side
 /// of it; at the end it squares up beside the other. The feet stand half the stance width beside
 /// the centre, so where the heading turns a foot's step differs a little from its centre's (on a
 /// turn the soles may meet): a step that breaks a limit is taken a half, a third or a quarter as
