@@ -342,11 +342,11 @@ TEST_CASE("blocks: --optimize returns a plan no slower to carry out than the fir
   CHECK(report.valid());
 }
 
-// GeometryParams::max_detour: off (0), seed 14's walk carrying blue_2 from table A to table B
-// goes the long way round facing forward (4.82 m where the disc's path is 4.07 m). By default
-// (1.14) every walk is within 1.14 of the disc's path between its ends, and the plan still
-// validates.
-TEST_CASE("blocks: by default (max_detour 1.14) no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
+// GeometryParams::max_detour: off (the default), seed 14's walk carrying blue_2 from table A to
+// table B goes the long way round facing forward (4.82 m where the disc's path is 4.07 m). With
+// max_detour 1.14 every walk is within 1.14 of the disc's path between its ends, and the plan
+// still validates.
+TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   const auto& robot = test::drchubo_robot();
   std::vector<io::Rect2> floor;
@@ -368,12 +368,11 @@ TEST_CASE("blocks: by default (max_detour 1.14) no walk is longer than 1.14 time
   humanoid::PlannerOptions options;
   options.seed = 14;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
-  REQUIRE(options.geometry.max_detour == 1.14);
-  options.geometry.max_detour = 0;
+  REQUIRE(options.geometry.max_detour == 0);
   const humanoid::PlanOutcome fewest = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
   REQUIRE(fewest.solved());
   CHECK(longest_detour(fewest.plan) > 1.15);  // the long way round, without max_detour
-  options.geometry.max_detour = humanoid::GeometryParams{}.max_detour;  // the default
+  options.geometry.max_detour = 1.14;
   const humanoid::PlanOutcome kept = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
   INFO("reason: " << kept.plan.reason);
   REQUIRE(kept.solved());
