@@ -83,8 +83,8 @@ inline Pose2 foot_pose(const FootstepParams& p, Foot foot, const Pose2& base) {
 /// each within the step limits in the frame of the centre it starts from: forward (or backward)
 /// and sideways advance, and turn. A segment that translates while it turns is walked partly
 /// sideways, so its count is sized for the worst heading along it, not only a's; 0 between equal
-/// poses. The route planner costs walks by these; the footstep planner takes each increment as long as
-/// the limits allow, past waypoints (plan_footsteps).
+/// poses. The route planner costs walks by these; the footstep planner takes each increment as
+/// long as the limits allow, past waypoints (plan_footsteps).
 inline int centre_increments(const Pose2& a, const Pose2& b, double forward, double backward, double lateral,
                              double turn);
 /// centre_increments before it is rounded up to whole steps: how many of the largest increments
@@ -190,9 +190,9 @@ inline Pose2 along(const Pose2& a, const Pose2& b, double t) {
 /// The stance centre stays on the route and each step takes it as far along the route as one
 /// increment within the step limits reaches (centre_increments_real of the chord at most 1), past
 /// waypoints where the limits allow: a route rounded in many short chords, or one that turns on
-/// the spot after a walk, is not rounded up to whole steps segment by segment (the scenarios' median
-/// footsteps 8 to 12 % fewer, docs/walking.md). At each centre the trailing foot swings to its side
-/// of it; at the end it squares up beside the other. The feet stand half the stance width beside
+/// the spot after a walk, is not rounded up to whole steps segment by segment (the scenarios'
+/// median footsteps 8 to 12 % fewer, docs/walking.md). At each centre the trailing foot swings to
+/// its side of it; at the end it squares up beside the other. The feet stand half the stance width beside
 /// the centre, so where the heading turns a foot's step differs a little from its centre's (on a
 /// turn the soles may meet): a step that breaks a limit is taken a half, a third or a quarter as
 /// far before the route is declared infeasible.
@@ -260,7 +260,7 @@ FootstepResult plan_footsteps(const std::vector<Pose2>& route, const FootstepPar
     previous = step;
     return true;
   };
-  // Equal poses all the way: nothing to walk but squaring up.
+  // One step per pass, to the route's end; equal poses left at the end take none.
   double s = 0;
   while (s < end) {
     const double next = reach(s);
