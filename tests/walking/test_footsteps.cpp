@@ -145,6 +145,14 @@ TEST_CASE("a footprint that is not clear fails with its step named", "[walking][
   CHECK(r.failure.find("footprint not clear") != std::string::npos);
 }
 
+TEST_CASE("a route with a pose that is not a number fails and does not hang", "[walking][footsteps]") {
+  const FootstepParams p = drchubo::footstep_params();
+  const std::vector<Pose2> route{{0, 0, 0}, {std::nan(""), 0, 0}, {1.0, 0, 0}};
+  const auto r = plan_footsteps(route, p, always_clear);
+  CHECK_FALSE(r.ok());
+  CHECK(r.failure.find("footstep 0") == 0);  // named, as every failure is
+}
+
 TEST_CASE("the step check rejects crossed, overlapping and overlong steps", "[walking][footsteps]") {
   FootstepParams p = drchubo::footstep_params();
   const Footstep right{Foot::right, {0, 0, 0}};

@@ -264,7 +264,7 @@ FootstepResult plan_footsteps(const std::vector<Pose2>& route, const FootstepPar
   double s = 0;
   while (s < end) {
     const double next = reach(s);
-    if (!(next > s)) {  // the limits reach nowhere (cannot happen with positive limits)
+    if (!(next > s)) {  // no way on (a pose that is not a number): fail, never loop; positive limits reach further
       out.failure = "footstep " + std::to_string(out.steps.size()) + ": no progress along the route";
       return out;
     }

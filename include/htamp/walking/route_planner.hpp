@@ -64,7 +64,8 @@ struct RouteParams {
   /// The robot's footstep model, where known: pull_tight then also moves the waypoints of walks
   /// that turn as they go, and keeps a result only where plan_footsteps (footprints not checked)
   /// takes no more footsteps than before. A walk that turns while it sidesteps can break a step
-  /// limit at the feet and be walked in twice the increments centre_increments counts.
+  /// limit at the feet, and the footstep planner then takes those steps shorter, in more
+  /// footsteps than centre_increments counts.
   std::optional<FootstepParams> footstep_model;
 };
 
