@@ -448,11 +448,14 @@ class HumanoidGeometry {
       detach_held();
       return failed(counters_.standing_failures);
     }
-    // The standing trajectory walk-ready -> target, feet fixed, balanced, collision-checked; with
-    // lazy standing a blocked straight path leaves the constrained RRT-connect to refinement.
+    // The standing trajectory walk-ready -> target, feet fixed, balanced, collision-checked (a
+    // Pick's or Place's through the lift, standing_via_lift); with lazy standing a blocked
+    // straight path leaves the constrained RRT-connect to refinement.
     const VectorX q_walk = robot_->walk_ready_at(base);
     const bool lazy = params_.lazy_standing && lazy_allowed_;
-    const walking::StandingResult trajectory = standing_->plan(q_walk, *q, ctx.budget, ctx.rng, !lazy);
+    const walking::StandingResult trajectory = pick || place
+                                                   ? standing_via_lift(q_walk, *q, base, m.world_T_palm, ctx, !lazy)
+                                                   : standing_->plan(q_walk, *q, ctx.budget, ctx.rng, !lazy);
     detach_held();
     if (lazy && trajectory.straight_blocked) {
       m.stance = add_stance(base);
@@ -475,6 +478,44 @@ class HumanoidGeometry {
     return rec_.manipulations.size() - 1;
   }
 
+  /// A Pick's or Place's standing trajectory walk-ready -> q (the hand at world_T_palm, the feet
+  /// at `base`): the straight path where it is free; else through the lift, q with the hand
+  /// GeometryParams::approach_lift higher and its orientation kept (IK from q): walk-ready ->
+  /// lift (straight, else the constrained RRT-connect), then the straight descent lift -> q;
+  /// else the constrained RRT-connect walk-ready -> q. With `allow_rrt` false only straight
+  /// paths are tried, and a result with `straight_blocked` says none was free. The straight path
+  /// from walk-ready swings the forearm through the table's edge, and a hand among blocks a few
+  /// centimetres apart reaches its grasp only from above: a passage the RRT-connect from
+  /// walk-ready rarely finds, and the descent is what an arm does there (docs/humanoid.md,
+  /// Standing trajectories through the lift).
+  walking::StandingResult standing_via_lift(const VectorX& q_walk, const VectorX& q, const Pose2& base,
+                                            const Isometry3& world_T_palm, task::SampleContext& ctx, bool allow_rrt) {
+    walking::StandingResult straight = standing_->plan(q_walk, q, ctx.budget, ctx.rng, false);
+    if (straight.ok() || !straight.straight_blocked) return straight;  // free, or an end refused
+    if (params_.approach_lift > 0) {
+      ik::StanceConstraints fixed = robot_->fixed_feet(base);
+      Isometry3 lifted = world_T_palm;
+      lifted.translation().z() += params_.approach_lift;
+      fixed.hand = ik::HandConstraint{palm_, lifted};
+      const auto self_collision = [this](const Eigen::Ref<const VectorX>& c) { return self_collides(c); };
+      const std::optional<VectorX> q_lift =
+          ik::solve_grasp_ik_with_fallback(robot_->model, robot_->limbs, fixed, q, ik_, ik_fallback_, {}, self_collision);
+      if (q_lift && ik::check_stance_constraints(robot_->model, kin_, fixed, *q_lift, self_collision).ok()) {
+        const walking::StandingResult descent = standing_->plan(*q_lift, q, ctx.budget, ctx.rng, false);
+        if (descent.ok()) {
+          walking::StandingResult up = standing_->plan(q_walk, *q_lift, ctx.budget, ctx.rng, allow_rrt);
+          if (up.ok()) {
+            up.path.insert(up.path.end(), descent.path.begin() + 1, descent.path.end());
+            up.projections += descent.projections;
+            return up;
+          }
+        }
+      }
+    }
+    if (!allow_rrt) return straight;
+    return standing_->plan(q_walk, q, ctx.budget, ctx.rng);
+  }
+
   /// Lazy standing's refinement (HumanoidDomain::refine): plans the standing trajectory of pending
   /// manipulation k now (the constrained RRT-connect, as sample_manipulation would have) and
   /// checks it as sample_manipulation does. It replaces the stand-in only if it may touch no
@@ -495,13 +536,15 @@ class HumanoidGeometry {
     // not) is planned again, with the RRT-connect's next random draws.
     for (int attempt = 0; attempt < params_.refine_attempts && !ok && !ctx.budget.should_stop(); ++attempt) {
       if (holding_any) attach_held(m.grasp);
-      walking::StandingResult trajectory = standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
+      const bool pick_or_place = m.type == Manipulation::Type::Pick || m.type == Manipulation::Type::Place;
+      walking::StandingResult trajectory =
+          pick_or_place ? standing_via_lift(q_walk, m.q_target, rec_.stances[m.stance].base, m.world_T_palm, ctx, true)
+                        : standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
       detach_held();
       real.trajectory.clear();
       real.fields_hit.clear();
       ok = trajectory.ok();
       if (!ok) continue;
-      const bool pick_or_place = m.type == Manipulation::Type::Pick || m.type == Manipulation::Type::Place;
       ok = !pick_or_place || clears_manipulated_object(trajectory.path, real);
       if (ok) record_motion(real, std::move(trajectory.path), m.grasp, holding_any);
       // The action requires clearance of the objects the stand-in may touch (HumanoidDomain::

@@ -66,6 +66,10 @@ struct GeometryParams {
     p.shortcut_attempts = 0;
     return p;
   }();
+  /// A Pick's or Place's standing trajectory whose straight path is blocked goes through the
+  /// configuration with the hand this much higher (m), then straight down
+  /// (HumanoidGeometry::standing_via_lift); 0: straight to the grasp or the RRT-connect.
+  double approach_lift = 0.1;
   double placement_margin = 0.01;          ///< placed footprints keep this inside the table top
   double table_reach = 0.15;               ///< placements within this of a table edge (m)
   /// A grasp fits an object when the robot's heading points in across an edge that is within

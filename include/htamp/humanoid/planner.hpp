@@ -35,6 +35,8 @@ PlanOutcome plan_scenario(const R& robot, const io::Scenario& scenario, const Pl
   const Clock::time_point t0 = Clock::now();
   HTAMP_CHECK(options.threads >= 1 && options.threads <= 64,
               "PlannerOptions::threads must be in [1, 64], not " + std::to_string(options.threads));
+  HTAMP_CHECK(options.geometry.approach_lift >= 0 && options.geometry.approach_lift <= 0.5,
+              "GeometryParams::approach_lift must be in [0, 0.5] m, not " + std::to_string(options.geometry.approach_lift));
   HTAMP_CHECK(options.geometry.max_detour == 0 || (options.geometry.max_detour >= 1 && options.geometry.max_detour <= 10),
               "GeometryParams::max_detour must be 0 (off) or in [1, 10], not " + std::to_string(options.geometry.max_detour));
   StopCondition stop;
