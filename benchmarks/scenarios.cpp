@@ -20,7 +20,8 @@
 // other than 1 end in _t<N>) and compares each seed's plan with the first count's, but for the
 // wall-clock fields (..._same_plan: the % of solved seeds whose plans are equal; any difference is
 // reported on stderr). --max-detour R plans with GeometryParams::max_detour (each walk within R
-// times the disc's shortest path where one is found); its keys end in _detour<100 R>.
+// times the disc's shortest path where one is found; 1.14 by default, 0: off); a value other than
+// the default ends its keys in _detour<100 R>.
 
 #include <cmath>
 #include <cstdio>
@@ -213,8 +214,10 @@ bool run_robot(const Robot& robot, const Settings& set, std::vector<Cell>& cells
       const std::string key = "scenario_" + (suffix.empty() ? "" : rname + "_") + name + "_" + strategy +
                               (search == "ehc" ? "" : "_" + search_key) +
                               (threads == 1 ? "" : "_t" + std::to_string(threads)) +
-                              // --max-detour 1.14: "_detour114", so that its figures keep names of their own
-                              (set.max_detour > 0 ? "_detour" + std::to_string(std::lround(100 * set.max_detour)) : "");
+                              // --max-detour 0: "_detour0", so that its figures keep names of their own
+                              (set.max_detour != humanoid::GeometryParams{}.max_detour
+                                   ? "_detour" + std::to_string(std::lround(100 * set.max_detour))
+                                   : "");
       bench::figure((key + "_success").c_str(), 100.0 * cell.solved / cell.trials);
       bench::figure((key + "_median_s").c_str(), bench::median(cell.seconds));
       bench::figure((key + "_mad_s").c_str(), bench::mad(cell.seconds));

@@ -10,7 +10,7 @@
 // --save-seeds writes the seeds in use. --optimize S keeps searching for up to S seconds after the
 // first plan for plans that take less time to carry out, and prints each one it finds.
 // --max-detour R: each walk at most R times the disc's shortest path between its ends, where such
-//   a walk is found (GeometryParams::max_detour; 0, the default: the walk of fewest steps).
+//   a walk is found (GeometryParams::max_detour, 1.14 by default; 0: the walk of fewest steps).
 // --elimination-draws D: how often action elimination draws a motion again (PlannerOptions, -1: off).
 // --lazy-standing on: a sampled manipulation whose straight standing path is blocked waits for
 // the search to apply it before its constrained RRT-connect runs (GeometryParams::lazy_standing,

@@ -361,10 +361,9 @@ TEST_CASE("blocks: --optimize returns a plan no slower to carry out than the fir
   CHECK(report.valid());
 }
 
-// GeometryParams::max_detour: off (the default), seed 10's walks between the tables' stances go
-// the long way round facing forward (up to 1.5 times the disc's path). With
-// max_detour 1.14 every walk is within 1.14 of the disc's path between its ends, and the plan
-// still validates.
+// GeometryParams::max_detour: off (0), seed 10's walks between the tables' stances go the long way
+// round facing forward (up to 1.5 times the disc's path). With the default, 1.14, every walk is
+// within 1.14 of the disc's path between its ends, and the plan still validates.
 TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   const auto& robot = test::drchubo_robot();
@@ -387,11 +386,12 @@ TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's 
   humanoid::PlannerOptions options;
   options.seed = 10;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
-  REQUIRE(options.geometry.max_detour == 0);
+  REQUIRE(options.geometry.max_detour == 1.14);
+  options.geometry.max_detour = 0;
   const humanoid::PlanOutcome fewest = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
   REQUIRE(fewest.solved());
   CHECK(longest_detour(fewest.plan) > 1.15);  // the long way round, without max_detour
-  options.geometry.max_detour = 1.14;
+  options.geometry.max_detour = humanoid::GeometryParams{}.max_detour;
   const humanoid::PlanOutcome kept = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
   INFO("reason: " << kept.plan.reason);
   REQUIRE(kept.solved());

@@ -93,11 +93,10 @@ struct GeometryParams {
   /// keep_short); 0: off, the walk of fewest steps as it is. Walking forward takes fewer steps but
   /// may go the long way: stepping back from a table to turn, or round a table's corner rather
   /// than sidestepping past it. 1.14 stays within 1.15 of the benchmarks' disc path (benchmarks/
-  /// support/plan_quality.hpp, whose polygons take the rounded corners a little tighter). Off by
-  /// default: the walks it shortens take more footsteps, and finding them takes planning time
-  /// (first plans up to 15 % longer for one bundled robot, the growth benchmark's blocks slope
-  /// 1.13 -> 1.23; the README, What it does, measures both robots).
-  double max_detour = 0;
+  /// support/plan_quality.hpp, whose polygons take the rounded corners a little tighter). The
+  /// walks it shortens take a few more footsteps, and finding them costs first plans 0 to 6 %
+  /// (the README, What it does, measures both robots with it and without).
+  double max_detour = 1.14;
   /// A pick's approach and a place's depart may bring the hand links into contact with the object
   /// only while the palm is within this of the grasp (m): the validator's contact reach less 1 cm.
   double contact_reach = 0.09;
