@@ -1,6 +1,6 @@
 // htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max] [--seed N]
 //                          [--time-limit S] [--optimize S] [--max-detour R] [--elimination-draws D] [--lazy-standing on|off]
-//                          [--threads N]
+//                          [--approach-lift M] [--threads N]
 //                          [--seeds SEEDS.json] [--save-seeds SEEDS.json]
 //                          [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]
 // Plans a scenario of the htamp-scenario/1 format with the robot its robot.model names (a bundled
@@ -12,6 +12,8 @@
 // --max-detour R: each walk at most R times the disc's shortest path between its ends, where such
 //   a walk is found (GeometryParams::max_detour, 1.14 by default; 0: the walk of fewest steps).
 // --elimination-draws D: how often action elimination draws a motion again (PlannerOptions, -1: off).
+// --approach-lift M: a pick's or place's standing trajectory goes through the hand M metres above
+//   its target, then straight down (GeometryParams::approach_lift, 0.1 by default; 0: straight).
 // --lazy-standing on: a sampled manipulation whose straight standing path is blocked waits for
 // the search to apply it before its constrained RRT-connect runs (GeometryParams::lazy_standing,
 // off by default). --threads N: the standing trajectories' edge checks on N threads (1 to 64,
@@ -53,6 +55,7 @@ struct Args {
   double time_limit = 60;
   double optimize = 0;
   double max_detour = htamp::humanoid::GeometryParams{}.max_detour;
+  double approach_lift = htamp::humanoid::GeometryParams{}.approach_lift;
   int elimination_draws = htamp::humanoid::PlannerOptions{}.elimination_draws;
   std::size_t threads = 1;
   bool lazy_standing = htamp::humanoid::GeometryParams{}.lazy_standing;
@@ -63,7 +66,7 @@ struct Args {
   std::fprintf(stderr,
                "htamp-plan: %s\nusage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
                "                  [--seed N] [--time-limit S] [--optimize S] [--max-detour R] [--elimination-draws D]\n"
-               "                  [--lazy-standing on|off] [--threads N]\n"
+               "                  [--lazy-standing on|off] [--approach-lift M] [--threads N]\n"
                "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n",
                what.c_str());
@@ -121,6 +124,12 @@ Args parse(int argc, char** argv) {
       a.max_detour = std::strtod(s.c_str(), &end);
       if (end != s.c_str() + s.size() || !(a.max_detour == 0 || (a.max_detour >= 1 && a.max_detour <= 10)))
         usage_error("--max-detour must be 0 (off) or a ratio in [1, 10], not \"" + s + "\"");
+    } else if (arg == "--approach-lift") {
+      const std::string s = value();
+      char* end = nullptr;
+      a.approach_lift = std::strtod(s.c_str(), &end);
+      if (end != s.c_str() + s.size() || !(a.approach_lift >= 0 && a.approach_lift <= 0.5))
+        usage_error("--approach-lift must be a height in [0, 0.5] m, not \"" + s + "\"");
     } else if (arg == "--elimination-draws") {
       const std::string s = value();
       const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), a.elimination_draws);
@@ -150,7 +159,7 @@ Args parse(int argc, char** argv) {
     } else if (arg == "--help" || arg == "-h") {
       std::printf("usage: htamp-plan SCENARIO.json [--strategy star|rrt|deferred] [--search ehc|gbfs] [--heuristic ff|rb|ff+rb|add|max]\n"
                   "                  [--seed N] [--time-limit S] [--optimize S] [--max-detour R] [--elimination-draws D]\n"
-                  "                  [--lazy-standing on|off] [--threads N]\n"
+                  "                  [--lazy-standing on|off] [--approach-lift M] [--threads N]\n"
                   "                  [--seeds SEEDS.json] [--save-seeds SEEDS.json]\n"
                   "                  [--out PLAN.json] [--svg PLAN.svg] [--html PLAN.html] [--quiet]\n");
       std::exit(0);
@@ -236,6 +245,7 @@ int plan_with(const htamp::instances::RobotHandle& robot, const Args& args, cons
   options.threads = args.threads;
   options.geometry.lazy_standing = args.lazy_standing;
   options.geometry.max_detour = args.max_detour;
+  options.geometry.approach_lift = args.approach_lift;
   options.hbf.search = args.search;
   options.hbf.heuristic = args.heuristic;
   options.hbf.alternate_heuristic = args.alternate;

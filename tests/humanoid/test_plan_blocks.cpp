@@ -36,35 +36,20 @@ TEST_CASE("blocks: plan with a fixed seed, and the validator accepts the plan", 
   INFO("reason: " << out.plan.reason);
   REQUIRE(out.solved());
   CHECK(out.plan.stats.plan_length == out.plan.actions.size());
-  // blue_1 stands in a cross of red blocks 3 cm apart. The search's pick reaches it from above,
-  // through the lift (GeometryParams::approach_lift), so no red block is moved: the fewest
-  // actions. (Action elimination is off here so that the plan is the search's.)
-  const auto first_red_place_and_blue_1_pick = [](const io::Plan& plan) {
-    std::ptrdiff_t first_red_place = -1, blue_1_pick = -1;
-    for (std::size_t i = 0; i < plan.actions.size(); ++i) {
-      if (const auto* pl = std::get_if<io::PlaceAction>(&plan.actions[i]);
-          pl && pl->object.rfind("red_", 0) == 0 && first_red_place < 0)
-        first_red_place = static_cast<std::ptrdiff_t>(i);
-      if (const auto* pk = std::get_if<io::PickAction>(&plan.actions[i]); pk && pk->object == "blue_1" && blue_1_pick < 0)
-        blue_1_pick = static_cast<std::ptrdiff_t>(i);
-    }
-    return std::pair{first_red_place, blue_1_pick};
-  };
-  CHECK(first_red_place_and_blue_1_pick(out.plan).first < 0);
-  CHECK(first_red_place_and_blue_1_pick(out.plan).second >= 0);
-  CHECK(out.plan.actions.size() == 8);
-  {
-    // Without the lift the search's motions do not get past the cross: a red block is picked and
-    // placed before blue_1 is picked.
-    humanoid::PlannerOptions straight_to_grasp = options;
-    straight_to_grasp.geometry.approach_lift = 0;
-    const humanoid::PlanOutcome moved =
-        humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, straight_to_grasp);
-    REQUIRE(moved.solved());
-    const auto [first_red_place, blue_1_pick] = first_red_place_and_blue_1_pick(moved.plan);
-    CHECK(first_red_place >= 0);
-    CHECK(blue_1_pick > first_red_place);
+  // blue_1 stands in a cross of red blocks that the search's motions do not get past: some red
+  // block is picked and placed before blue_1 is picked. (Action elimination may later draw a
+  // motion around the blocks that stay, and drop the move: the red-block test below; it is off
+  // here so that the plan is the search's.)
+  std::ptrdiff_t first_red_place = -1, blue_1_pick = -1;
+  for (std::size_t i = 0; i < out.plan.actions.size(); ++i) {
+    if (const auto* pl = std::get_if<io::PlaceAction>(&out.plan.actions[i]);
+        pl && pl->object.rfind("red_", 0) == 0 && first_red_place < 0)
+      first_red_place = static_cast<std::ptrdiff_t>(i);
+    if (const auto* pk = std::get_if<io::PickAction>(&out.plan.actions[i]); pk && pk->object == "blue_1" && blue_1_pick < 0)
+      blue_1_pick = static_cast<std::ptrdiff_t>(i);
   }
+  CHECK(first_red_place >= 0);
+  CHECK(blue_1_pick > first_red_place);
   CHECK(out.counters.standing_deferred == 0);  // lazy standing is off by default
   // A pick sampled while one state was evaluated was proposed again from a later state (the
   // reuse that coupling the standing trajectories to Pick is for, paper section III).
@@ -184,7 +169,6 @@ TEST_CASE("blocks: a put-down and pick-up of the same block with the same grasp 
   options.geometry.standing.rrt_range = 0.0;  // OMPL's step (before 2026-12-24's 2.0)
   options.geometry.lazy_standing = false;
   options.geometry.route_straight_first = false;  // and star routes through the centre only
-  options.geometry.approach_lift = 0;             // and standing trajectories straight to the grasp
   const humanoid::PlanOutcome out = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
   INFO("reason: " << out.plan.reason << "; shortening: " << out.shortening_failure);
   REQUIRE(out.solved());
@@ -263,12 +247,9 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
     return n;
   };
   humanoid::PlannerOptions options;
-  options.seed = 18;  // 2 red blocks moved (seeds 1-17 of the search as it was move one)
+  options.seed = 18;  // 2 red blocks moved (seeds 1-17 of the search as it is now move one)
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   options.elimination_draws = -1;
-  // Standing trajectories straight to the grasp, as before the lift: with it the search seldom
-  // moves a red block at all (the first test above).
-  options.geometry.approach_lift = 0;
   const humanoid::PlanOutcome searched = humanoid::plan_scenario<backends::FclBackend>(test::drchubo_robot(), sc, options);
   REQUIRE(searched.solved());
   REQUIRE(red_blocks_moved(searched.plan) > 1);  // what the search found: the case this test is for
@@ -288,11 +269,12 @@ TEST_CASE("blocks: a red block moved to no purpose is dropped from the plan", "[
     CHECK(!(io::route_of(out.plan.actions[i]) && io::route_of(out.plan.actions[i - 1])));
 }
 
-// blue_1 stands in a cross of red blocks 3 cm apart. Where the search moves a red block out of the
-// way, action elimination draws the pick again with the red blocks as obstacles (64 draws by
-// default); through the lift the search's own pick mostly gets past them. Either way the plan is
-// the fewest actions (Move, then per blue block Pick, MoveHolding, Place, with a Move back
-// between).
+// blue_1 stands in a cross of red blocks 3 cm apart. The search moves a red block out of the way;
+// action elimination then draws the pick again with the red blocks as obstacles (its standing
+// trajectory through the lift, GeometryParams::approach_lift), and with the default draws (64) a
+// standing trajectory round them is found: the plan is the fewest actions
+// (Move, then per blue block Pick, MoveHolding, Place, with a Move back between). With 8 draws, as
+// before, seed 1 kept the red block's four actions (12).
 TEST_CASE("blocks: blue_1 is picked out of its cross of red blocks, no red block moved", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   humanoid::PlannerOptions options;
@@ -361,9 +343,10 @@ TEST_CASE("blocks: --optimize returns a plan no slower to carry out than the fir
   CHECK(report.valid());
 }
 
-// GeometryParams::max_detour: off (0), seed 10's walks between the tables' stances go the long way
-// round facing forward (up to 1.5 times the disc's path). With the default, 1.14, every walk is
-// within 1.14 of the disc's path between its ends, and the plan still validates.
+// GeometryParams::max_detour: off (0), one of seed 3's walks goes the long way round facing
+// forward (1.33 times the disc's path). With the
+// default, 1.14, every walk is within 1.14 of the disc's path between its ends, and the plan
+// still validates.
 TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   const auto& robot = test::drchubo_robot();
@@ -384,7 +367,7 @@ TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's 
     return worst;
   };
   humanoid::PlannerOptions options;
-  options.seed = 10;
+  options.seed = 3;
   options.time_limit = 400.0;  // a bound for sanitizer builds, not a figure
   REQUIRE(options.geometry.max_detour == 1.14);
   options.geometry.max_detour = 0;

@@ -449,12 +449,12 @@ class HumanoidGeometry {
       return failed(counters_.standing_failures);
     }
     // The standing trajectory walk-ready -> target, feet fixed, balanced, collision-checked (a
-    // Pick's or Place's through the lift, standing_via_lift); with lazy standing a blocked
-    // straight path leaves the constrained RRT-connect to refinement.
+    // Pick's or Place's drawn after the search through the lift, standing_via_lift); with lazy
+    // standing a blocked straight path leaves the constrained RRT-connect to refinement.
     const VectorX q_walk = robot_->walk_ready_at(base);
     const bool lazy = params_.lazy_standing && lazy_allowed_;
-    const walking::StandingResult trajectory = pick || place
-                                                   ? standing_via_lift(q_walk, *q, base, m.world_T_palm, ctx, !lazy)
+    const walking::StandingResult trajectory = (pick || place) && !lazy_allowed_
+                                                   ? standing_via_lift(q_walk, *q, base, m.world_T_palm, ctx)
                                                    : standing_->plan(q_walk, *q, ctx.budget, ctx.rng, !lazy);
     detach_held();
     if (lazy && trajectory.straight_blocked) {
@@ -479,17 +479,16 @@ class HumanoidGeometry {
   }
 
   /// A Pick's or Place's standing trajectory walk-ready -> q (the hand at world_T_palm, the feet
-  /// at `base`): the straight path where it is free; else through the lift, q with the hand
-  /// GeometryParams::approach_lift higher and its orientation kept (IK from q): walk-ready ->
-  /// lift (straight, else the constrained RRT-connect), then the straight descent lift -> q;
-  /// else the constrained RRT-connect walk-ready -> q. With `allow_rrt` false only straight
-  /// paths are tried, and a result with `straight_blocked` says none was free. The straight path
-  /// from walk-ready swings the forearm through the table's edge, and a hand among blocks a few
-  /// centimetres apart reaches its grasp only from above: a passage the RRT-connect from
+  /// at `base`), for a motion drawn after the search: the straight path where it is free; else
+  /// through the lift, q with the hand GeometryParams::approach_lift higher and its orientation
+  /// kept (IK from q): walk-ready -> lift (straight, else the constrained RRT-connect), then the
+  /// straight descent lift -> q; else the constrained RRT-connect walk-ready -> q. The straight
+  /// path from walk-ready swings the forearm through the table's edge, and a hand among blocks a
+  /// few centimetres apart reaches its grasp only from above: a passage the RRT-connect from
   /// walk-ready rarely finds, and the descent is what an arm does there (docs/humanoid.md,
   /// Standing trajectories through the lift).
   walking::StandingResult standing_via_lift(const VectorX& q_walk, const VectorX& q, const Pose2& base,
-                                            const Isometry3& world_T_palm, task::SampleContext& ctx, bool allow_rrt) {
+                                            const Isometry3& world_T_palm, task::SampleContext& ctx) {
     walking::StandingResult straight = standing_->plan(q_walk, q, ctx.budget, ctx.rng, false);
     if (straight.ok() || !straight.straight_blocked) return straight;  // free, or an end refused
     if (params_.approach_lift > 0) {
@@ -503,7 +502,7 @@ class HumanoidGeometry {
       if (q_lift && ik::check_stance_constraints(robot_->model, kin_, fixed, *q_lift, self_collision).ok()) {
         const walking::StandingResult descent = standing_->plan(*q_lift, q, ctx.budget, ctx.rng, false);
         if (descent.ok()) {
-          walking::StandingResult up = standing_->plan(q_walk, *q_lift, ctx.budget, ctx.rng, allow_rrt);
+          walking::StandingResult up = standing_->plan(q_walk, *q_lift, ctx.budget, ctx.rng);
           if (up.ok()) {
             up.path.insert(up.path.end(), descent.path.begin() + 1, descent.path.end());
             up.projections += descent.projections;
@@ -512,7 +511,6 @@ class HumanoidGeometry {
         }
       }
     }
-    if (!allow_rrt) return straight;
     return standing_->plan(q_walk, q, ctx.budget, ctx.rng);
   }
 
@@ -536,15 +534,13 @@ class HumanoidGeometry {
     // not) is planned again, with the RRT-connect's next random draws.
     for (int attempt = 0; attempt < params_.refine_attempts && !ok && !ctx.budget.should_stop(); ++attempt) {
       if (holding_any) attach_held(m.grasp);
-      const bool pick_or_place = m.type == Manipulation::Type::Pick || m.type == Manipulation::Type::Place;
-      walking::StandingResult trajectory =
-          pick_or_place ? standing_via_lift(q_walk, m.q_target, rec_.stances[m.stance].base, m.world_T_palm, ctx, true)
-                        : standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
+      walking::StandingResult trajectory = standing_->plan(q_walk, m.q_target, ctx.budget, ctx.rng);
       detach_held();
       real.trajectory.clear();
       real.fields_hit.clear();
       ok = trajectory.ok();
       if (!ok) continue;
+      const bool pick_or_place = m.type == Manipulation::Type::Pick || m.type == Manipulation::Type::Place;
       ok = !pick_or_place || clears_manipulated_object(trajectory.path, real);
       if (ok) record_motion(real, std::move(trajectory.path), m.grasp, holding_any);
       // The action requires clearance of the objects the stand-in may touch (HumanoidDomain::

@@ -66,9 +66,11 @@ struct GeometryParams {
     p.shortcut_attempts = 0;
     return p;
   }();
-  /// A Pick's or Place's standing trajectory whose straight path is blocked goes through the
-  /// configuration with the hand this much higher (m), then straight down
-  /// (HumanoidGeometry::standing_via_lift); 0: straight to the grasp or the RRT-connect.
+  /// A Pick's or Place's standing trajectory drawn after the search (action elimination) whose
+  /// straight path is blocked goes through the configuration with the hand this much higher (m),
+  /// then straight down (HumanoidGeometry::standing_via_lift); 0: straight to the grasp or the
+  /// RRT-connect. The search's own samples do not: through the lift more of them pass, and the
+  /// deferred search's tail on the puzzle grew (docs/humanoid.md, Samplers).
   double approach_lift = 0.1;
   double placement_margin = 0.01;          ///< placed footprints keep this inside the table top
   double table_reach = 0.15;               ///< placements within this of a table edge (m)
