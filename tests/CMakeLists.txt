@@ -188,6 +188,11 @@ if(TARGET htamp-plan AND TARGET htamp-validate)
                    "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json;--max-detour;0.9"
                    -DEXPECT=2 "-DMATCH=--max-detour must be 0 .off. or a ratio in .1, 10., not .0.9."
                    -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
+  add_test(NAME cli/approach_lift_bad_value
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan>
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json;--approach-lift;-0.1"
+                   -DEXPECT=2 "-DMATCH=--approach-lift must be a height in .0, 0.5. m, not .-0.1."
+                   -P ${PROJECT_SOURCE_DIR}/tests/validate/check_exit.cmake)
   add_test(NAME cli/threads_bad_value
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:htamp-plan>
                    "-DARGS=${PROJECT_SOURCE_DIR}/examples/scenarios/blocks.json;--threads;0"
