@@ -96,7 +96,7 @@ struct GeometryParams {
   /// may go the long way: stepping back from a table to turn, or round a table's corner rather
   /// than sidestepping past it. 1.14 stays within 1.15 of the benchmarks' disc path (benchmarks/
   /// support/plan_quality.hpp, whose polygons take the rounded corners a little tighter). The
-  /// walks it shortens take a few more footsteps, and finding them costs first plans 0 to 6 %
+  /// walks it shortens take a few more footsteps, and finding them costs first plans 0 to 12 %
   /// (the README, What it does, measures both robots with it and without).
   double max_detour = 1.14;
   /// A pick's approach and a place's depart may bring the hand links into contact with the object
