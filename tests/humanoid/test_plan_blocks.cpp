@@ -344,10 +344,9 @@ TEST_CASE("blocks: --optimize returns a plan no slower to carry out than the fir
 }
 
 // GeometryParams::max_detour: off (0), one of seed 3's walks goes the long way round facing
-// forward (1.33 times the disc's path). With the
-// default, 1.14, every walk is within 1.14 of the disc's path between its ends, and the plan
-// still validates.
-TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
+// forward (1.33 times the disc's path). By default (1.14) every walk is within 1.14 of the disc's
+// path between its ends, and the plan still validates.
+TEST_CASE("blocks: by default (max_detour 1.14) no walk is longer than 1.14 times the disc's shortest path", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/blocks.json");
   const auto& robot = test::drchubo_robot();
   std::vector<io::Rect2> floor;
@@ -374,7 +373,7 @@ TEST_CASE("blocks: with max_detour no walk is longer than 1.14 times the disc's 
   const humanoid::PlanOutcome fewest = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
   REQUIRE(fewest.solved());
   CHECK(longest_detour(fewest.plan) > 1.15);  // the long way round, without max_detour
-  options.geometry.max_detour = humanoid::GeometryParams{}.max_detour;
+  options.geometry.max_detour = humanoid::GeometryParams{}.max_detour;  // the default
   const humanoid::PlanOutcome kept = humanoid::plan_scenario<backends::FclBackend>(robot, sc, options);
   INFO("reason: " << kept.plan.reason);
   REQUIRE(kept.solved());

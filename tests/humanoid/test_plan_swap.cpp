@@ -17,8 +17,8 @@ using namespace htamp;
 // The swap scenario's doorway between the west and the east rooms (the gap between the walls
 // wall_mid_south and wall_mid_north) is narrower than the walking volume is wide, wider than it
 // is deep: walking forward is preferred everywhere else, but through it the robot sidesteps. Every
-// walk that passes it does so with its heading across the direction it travels, the walks are
-// within max_detour of the disc's path (GeometryParams, on by default), and the plan validates.
+// walk that passes it does so with its heading across the direction it travels, no walk follows a
+// walk, and the plan validates.
 TEST_CASE("swap: the walker sidesteps through its doorway, and the plan validates", "[humanoid][plan]") {
   const io::Scenario sc = io::load_scenario(std::string(HTAMP_TEST_DATA_DIR) + "/../../examples/scenarios/swap.json");
   double door_x = 0, door_lo = 0, door_hi = 0;

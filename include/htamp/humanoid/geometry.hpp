@@ -491,27 +491,33 @@ class HumanoidGeometry {
                                             const Isometry3& world_T_palm, task::SampleContext& ctx) {
     walking::StandingResult straight = standing_->plan(q_walk, q, ctx.budget, ctx.rng, false);
     if (straight.ok() || !straight.straight_blocked) return straight;  // free, or an end refused
-    if (params_.approach_lift > 0) {
-      ik::StanceConstraints fixed = robot_->fixed_feet(base);
-      Isometry3 lifted = world_T_palm;
-      lifted.translation().z() += params_.approach_lift;
-      fixed.hand = ik::HandConstraint{palm_, lifted};
-      const auto self_collision = [this](const Eigen::Ref<const VectorX>& c) { return self_collides(c); };
-      const std::optional<VectorX> q_lift =
-          ik::solve_grasp_ik_with_fallback(robot_->model, robot_->limbs, fixed, q, ik_, ik_fallback_, {}, self_collision);
-      if (q_lift && ik::check_stance_constraints(robot_->model, kin_, fixed, *q_lift, self_collision).ok()) {
-        const walking::StandingResult descent = standing_->plan(*q_lift, q, ctx.budget, ctx.rng, false);
-        if (descent.ok()) {
-          walking::StandingResult up = standing_->plan(q_walk, *q_lift, ctx.budget, ctx.rng);
-          if (up.ok()) {
-            up.path.insert(up.path.end(), descent.path.begin() + 1, descent.path.end());
-            up.projections += descent.projections;
-            return up;
-          }
-        }
+    if (const std::optional<VectorX> q_lift = lift_of(q, base, world_T_palm)) {
+      const walking::StandingResult descent = standing_->plan(*q_lift, q, ctx.budget, ctx.rng, false);
+      walking::StandingResult up;  // not solved unless planned below
+      if (descent.ok()) up = standing_->plan(q_walk, *q_lift, ctx.budget, ctx.rng);
+      if (up.ok()) {
+        up.path.insert(up.path.end(), descent.path.begin() + 1, descent.path.end());
+        up.projections += descent.projections;
+        return up;
       }
     }
     return standing_->plan(q_walk, q, ctx.budget, ctx.rng);
+  }
+
+  /// The lift of standing_via_lift: q with the hand GeometryParams::approach_lift above
+  /// world_T_palm, its orientation kept and the feet at `base` (fixed-feet IK from q, checked as
+  /// a target is); nullopt when the IK misses or the lift is off.
+  std::optional<VectorX> lift_of(const VectorX& q, const Pose2& base, const Isometry3& world_T_palm) {
+    if (!(params_.approach_lift > 0)) return std::nullopt;
+    ik::StanceConstraints fixed = robot_->fixed_feet(base);
+    Isometry3 lifted = world_T_palm;
+    lifted.translation().z() += params_.approach_lift;
+    fixed.hand = ik::HandConstraint{palm_, lifted};
+    const auto self_collision = [this](const Eigen::Ref<const VectorX>& c) { return self_collides(c); };
+    std::optional<VectorX> q_lift =
+        ik::solve_grasp_ik_with_fallback(robot_->model, robot_->limbs, fixed, q, ik_, ik_fallback_, {}, self_collision);
+    if (q_lift && !ik::check_stance_constraints(robot_->model, kin_, fixed, *q_lift, self_collision).ok()) q_lift.reset();
+    return q_lift;
   }
 
   /// Lazy standing's refinement (HumanoidDomain::refine): plans the standing trajectory of pending

@@ -192,9 +192,9 @@ inline Pose2 along(const Pose2& a, const Pose2& b, double t) {
 /// waypoints where the limits allow: a route rounded in many short chords, or one that turns on
 /// the spot after a walk, is not rounded up to whole steps segment by segment (the scenarios'
 /// median footsteps 8 to 12 % fewer, docs/walking.md). At each centre the trailing foot swings to
-/// its side of it; at the end it squares up beside the other. The feet stand half the stance width beside
-/// the centre, so where the heading turns a foot's step differs a little from its centre's (on a
-/// turn the soles may meet): a step that breaks a limit is taken a half, a third or a quarter as
+/// its side of it; at the end it squares up beside the other. The feet stand half the stance
+/// width beside the centre, so where the heading turns a foot's step differs a little from its
+/// centre's (on a turn the soles may meet): a step that breaks a limit is taken a half, a third or a quarter as
 /// far before the route is declared infeasible.
 template <class FootprintClear>
 FootstepResult plan_footsteps(const std::vector<Pose2>& route, const FootstepParams& p,
